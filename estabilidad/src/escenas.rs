@@ -1,6 +1,6 @@
 //! Las escenas de las pruebas y las figuras, y cómo leerlas.
 
-use proyecto2::{Camera, Light, Object, Scene, SceneKeywords, parse_scene, practica4};
+use proyecto2::{Camera, Object, Scene, SceneKeywords, parse_scene};
 
 /// La escena final de la tesis (S6, Fig. 3.5.6; L2952–L2981), tal cual.
 pub const FIGURA_3_5_6: &str = include_str!("../../escenas/proyecto2-figura-3.5.6.txt");
@@ -12,16 +12,6 @@ pub fn load<S: SceneKeywords>(text: &str) -> S {
         Ok(loaded) => loaded.scene,
         Err(e) => panic!("la escena no carga: {e}\n{text}"),
     }
-}
-
-/// Los objetos, materiales y la cámara de una escena del Proyecto II.
-pub fn geometry(scene: &Scene) -> &practica4::Scene {
-    &scene.base.base.base
-}
-
-/// Las luces de una escena del Proyecto II.
-pub fn lights(scene: &Scene) -> &[Light] {
-    &scene.base.base.lights
 }
 
 /// `text` con otro `image_size` (el original, si lo hay, se quita).
@@ -56,8 +46,7 @@ pub fn planes_first(text: &str) -> String {
 /// posición de las luces. Las direcciones (normales, `camera_up`) y los
 /// colores no cambian: es la misma escena, vista igual, `k` veces más grande.
 pub fn scale(scene: &mut Scene, k: f64) {
-    let geometry = &mut scene.base.base.base;
-    for object in &mut geometry.objects {
+    for object in &mut scene.objects {
         match object {
             Object::Sphere(s) => {
                 s.center = s.center * k;
@@ -66,19 +55,19 @@ pub fn scale(scene: &mut Scene, k: f64) {
             Object::Plane(p) => p.distance *= k,
         }
     }
-    geometry.cam_pos = geometry.cam_pos * k;
-    geometry.cam_look = geometry.cam_look * k;
-    let c = &geometry.camera;
-    geometry.camera = Camera::new(
-        geometry.cam_pos,
-        geometry.cam_look,
-        geometry.cam_up,
-        geometry.fov,
+    scene.cam_pos = scene.cam_pos * k;
+    scene.cam_look = scene.cam_look * k;
+    let c = &scene.camera;
+    scene.camera = Camera::new(
+        scene.cam_pos,
+        scene.cam_look,
+        scene.cam_up,
+        scene.fov,
         c.width,
         c.height,
     )
     .expect("escalar no cambia las direcciones de la cámara");
-    for light in &mut scene.base.base.lights {
+    for light in &mut scene.lights {
         light.position = light.position * k;
     }
 }

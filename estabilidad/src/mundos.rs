@@ -19,13 +19,13 @@ use crate::tesis::{self, SphereVersion};
 /// rayo, como lo arma el `trace` de la tesis (L4281–L4285).
 pub fn hit_on(object: &Object, index: usize, ray: &Ray) -> Hit {
     let point = ray.origin + ray.direction * ray.distance;
-    Hit {
-        normal: object.get_normal(point),
-        material: object.material(),
-        object: index,
-        distance: ray.distance,
+    Hit::new(
+        ray.distance,
         point,
-    }
+        object.get_normal(point),
+        index,
+        object.material(),
+    )
 }
 
 /// Las intersecciones de la tesis ([`tesis::sphere_intersect`] y

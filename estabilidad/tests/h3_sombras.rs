@@ -74,13 +74,7 @@ fn plane_hit(scene: &practica4::Scene) -> Hit {
         .iter()
         .position(|o| matches!(o, Object::Plane(_)))
         .unwrap();
-    Hit {
-        distance: 5.0,
-        point: POINT,
-        normal: Vector3::Z,
-        object: index,
-        material: 0,
-    }
+    Hit::new(5.0, POINT, Vector3::Z, index, 0)
 }
 
 /// (tesis, cuaderno) para el punto del plano.
@@ -254,8 +248,8 @@ fn en_configuraciones_al_azar_el_orden_no_importa_y_la_luz_acota() {
 fn render<W: World>(world: &W, scene: &Scene) -> Image {
     let tracer = Figure {
         world,
-        lights: escenas::lights(scene),
-        camera: &escenas::geometry(scene).camera,
+        lights: &scene.lights,
+        camera: &scene.camera,
         refraction: Refraction::Off,
         depth: 0,
     };
@@ -265,7 +259,7 @@ fn render<W: World>(world: &W, scene: &Scene) -> Image {
 /// La fracción de píxeles (en 8 bits) que cambian al poner el plano primero,
 /// con las sombras del cuaderno y con las de la tesis.
 fn thesis_world(scene: &Scene) -> ThesisShadows<'_> {
-    ThesisShadows::new(escenas::geometry(scene), ShadowRule::Thesis)
+    ThesisShadows::new(scene.world(), ShadowRule::Thesis)
 }
 
 fn changed_by_plane_first(size: usize) -> (f64, f64) {
@@ -276,8 +270,7 @@ fn changed_by_plane_first(size: usize) -> (f64, f64) {
         size,
     )));
     assert_ne!(
-        escenas::geometry(&first).objects[0],
-        escenas::geometry(&last).objects[0],
+        first.objects[0], last.objects[0],
         "el plano debe cambiar de lugar"
     );
     let fraction = |a: &Image, b: &Image| {
@@ -285,10 +278,7 @@ fn changed_by_plane_first(size: usize) -> (f64, f64) {
         let differ = a.chunks(3).zip(b.chunks(3)).filter(|(p, q)| p != q).count();
         differ as f64 / (size * size) as f64
     };
-    let workbook = fraction(
-        &render(escenas::geometry(&last), &last),
-        &render(escenas::geometry(&first), &first),
-    );
+    let workbook = fraction(&render(last.world(), &last), &render(first.world(), &first));
     let thesis = fraction(
         &render(&thesis_world(&last), &last),
         &render(&thesis_world(&first), &first),

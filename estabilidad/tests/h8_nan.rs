@@ -188,7 +188,7 @@ fn closest_hit_nunca_elige_un_objeto_que_da_nan() {
 #[test]
 fn la_esfera_del_pseudocodigo_en_la_escena_final() {
     let scene: Scene = escenas::load(&escenas::resized(FIGURA_3_5_6, 64, 64));
-    let geometry = escenas::geometry(&scene);
+    let geometry = scene.world();
     let camera = &geometry.camera;
     // En S6 las cuatro esferas van primero y el plano al final.
     let last_sphere = geometry.objects.len() - 2;

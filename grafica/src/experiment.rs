@@ -147,17 +147,17 @@ fn grid(whitted: Whitted<'_>, n: u32) -> impl Fn(u64) -> (Image, u64) + '_ {
 fn thesis_sphere<'a>(case: &'a Case) -> impl Fn(u64) -> (Image, u64) + 'a {
     let scene = &case.scene;
     let world = ThesisIntersections {
-        scene: &scene.base.base.base,
+        scene,
         version: SphereVersion::Anexo,
     };
     move |_| {
         let lit = LitScene {
             world: &world,
-            lights: &scene.base.base.lights,
-            camera: &scene.base.base.base.camera,
+            lights: &scene.lights,
+            camera: &scene.camera,
         };
         let tracer = Oversampled {
-            inner: Counter::new(Whitted::from_lit(lit, scene.base.depth)),
+            inner: Counter::new(Whitted::from_lit(lit, scene.depth)),
             n: scene.oversampling,
         };
         counted(&tracer, |t| t.inner.primary_rays())
@@ -229,7 +229,7 @@ impl<'a> Config<'a> {
 fn configs<'a>(case: &'a Case) -> Vec<Config<'a>> {
     use Panel::{Recursion, Sampling};
     let scene = &case.scene;
-    let base = Whitted::new(&scene.base);
+    let base = Whitted::new(scene);
     let (depth, n0) = (base.depth, scene.oversampling);
     let with_depth = |d: u32| Whitted {
         depth: d,
@@ -338,7 +338,7 @@ fn sampling_reference(base: &Whitted<'_>, n: u32) -> (Image, f64) {
 /// Mide todas las configuraciones de una escena.
 pub fn study<'a>(case: &'a Case, options: &Options) -> Study<'a> {
     let scene = &case.scene;
-    let base = Whitted::new(&scene.base);
+    let base = Whitted::new(scene);
     eprintln!(
         "grafica: {}: referencias ({}×{} estratificado, y depth {MAX_DEPTH})…",
         case.id, options.reference_n, options.reference_n
@@ -358,7 +358,7 @@ pub fn study<'a>(case: &'a Case, options: &Options) -> Study<'a> {
     let mut times = vec![Vec::new(); configs.len()];
     let mut metrics = vec![Vec::new(); configs.len()];
     let mut spp = vec![0.0; configs.len()];
-    let pixels = (scene.base.base.base.width * scene.base.base.base.height) as f64;
+    let pixels = (scene.width * scene.height) as f64;
     // Corridas intercaladas: una pasada por todas las configuraciones, y
     // otra, así el ruido del sistema se reparte entre todas.
     for run in 0..options.runs {

@@ -39,8 +39,7 @@ pub fn cases(size: usize) -> Result<Vec<Case>, String> {
             let mut scene = parse_scene::<Scene>(text, id)
                 .map_err(|e| format!("{id}: {e}"))?
                 .scene;
-            muestreo::resize(&mut scene.base.base.base, size, size)
-                .map_err(|e| format!("{id}: {e}"))?;
+            muestreo::resize(&mut scene, size, size).map_err(|e| format!("{id}: {e}"))?;
             Ok(Case { id, title, scene })
         })
         .collect()

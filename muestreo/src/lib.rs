@@ -23,7 +23,7 @@
 //!              light ambient 0 0 0 1 1 1\nmaterial 1 0 0 0 0 1 0 0 1\n\
 //!              sphere 0 0 0 0 1\n";
 //! let escena = parse_scene::<Scene>(texto, "esfera.txt").unwrap().scene;
-//! let whitted = Whitted::new(&escena.base);
+//! let whitted = Whitted::new(&escena);
 //! let estratificada = Jittered::new(whitted.clone(), 4).render();
 //! let adaptativa = Adaptive::new(whitted, 2, 8, 4.0 / 255.0).render();
 //! assert_eq!(estratificada.data.len(), adaptativa.data.len());

@@ -39,7 +39,7 @@ fn load(path: &Path, size: Option<(usize, usize)>) -> (String, Scene) {
         .unwrap_or_else(|e| panic!("{name}: {e}"))
         .scene;
     if let Some((width, height)) = size {
-        resize(&mut scene.base.base.base, width, height).unwrap();
+        resize(&mut scene, width, height).unwrap();
     }
     (name, scene)
 }
@@ -61,7 +61,7 @@ fn for_each_scene(check: impl Fn(&Path) -> String + Sync) {
 
 /// La imagen exhaustiva y la podada.
 fn render_both(scene: &Scene) -> (Image, Image) {
-    let whitted = Whitted::new(&scene.base);
+    let whitted = Whitted::new(scene);
     let n = scene.oversampling;
     let full = Oversampled {
         inner: whitted.clone(),
@@ -110,9 +110,9 @@ fn la_poda_a_medio_nivel_cambia_a_lo_mas_un_nivel_en_pocos_canales() {
         ] {
             let (name, mut scene) = load(path, size);
             if let Some(depth) = depth {
-                scene.base.ext.depth = depth;
+                scene.depth = depth;
             }
-            let depth = scene.base.depth;
+            let depth = scene.depth;
             let (full, cut) = render_both(&scene);
             let (worst, changed) = compare(&name, &full, &cut);
             let channels = full.data.len() * 3;
@@ -133,7 +133,7 @@ fn la_poda_a_medio_nivel_cambia_a_lo_mas_un_nivel_en_pocos_canales() {
 fn el_adaptativo_apenas_cambia_la_imagen_de_8_bits_en_las_escenas_de_la_tesis() {
     for_each_scene(|path| {
         let (name, scene) = load(path, Some((64, 64)));
-        let whitted = Whitted::new(&scene.base);
+        let whitted = Whitted::new(&scene);
         let full = Jittered::new(Counter::new(whitted.clone()), 8);
         let adaptive = Adaptive::new(Counter::new(whitted), 2, 8, 2.0 / 255.0);
         let (a, b) = (full.render().to_rgb8(), adaptive.render().to_rgb8());

@@ -75,7 +75,7 @@ fn misma_semilla_mismas_muestras_otra_semilla_otras() {
 #[test]
 fn el_render_no_depende_del_orden_ni_del_metodo_de_recorrido() {
     let scene = load(SPHERE, "esfera.txt");
-    let whitted = Whitted::new(&scene.base);
+    let whitted = Whitted::new(&scene);
     let jittered = Jittered::new(whitted.clone(), 3).with_seed(9);
     let adaptive = Adaptive::new(whitted.clone(), 2, 6, 2.0 / 255.0).with_seed(9);
     for tracer in [&jittered as &dyn Raytracer, &adaptive] {
@@ -104,7 +104,7 @@ fn el_render_no_depende_del_orden_ni_del_metodo_de_recorrido() {
 #[test]
 fn estratificado_con_n_1_es_una_muestra_al_azar_en_el_pixel() {
     let scene = load(SPHERE, "esfera.txt");
-    let counter = Counter::new(Whitted::new(&scene.base));
+    let counter = Counter::new(Whitted::new(&scene));
     let tracer = Jittered::new(counter, 1);
     let image = tracer.render();
     assert_eq!(tracer.inner.primary_rays(), 24 * 16);
@@ -119,7 +119,7 @@ fn una_region_plana_solo_lleva_la_primera_pasada() {
          light ambient 0 0 0 0.5 0.5 0.5\nmaterial 0.2 0.6 1 1 0 1 0 0 1\nplane 0 0 0 1 0\n",
         "plano.txt",
     );
-    let tracer = Adaptive::new(Counter::new(Whitted::new(&scene.base)), 2, 8, 0.5 / 255.0);
+    let tracer = Adaptive::new(Counter::new(Whitted::new(&scene)), 2, 8, 0.5 / 255.0);
     let image = tracer.render();
     assert!(image.data.iter().all(|&c| c == Color::new(0.1, 0.3, 0.5)));
     assert_eq!(tracer.inner().primary_rays(), 2 * 2 * 20 * 12);
@@ -128,11 +128,9 @@ fn una_region_plana_solo_lleva_la_primera_pasada() {
 #[test]
 fn los_pixeles_refinados_valen_lo_del_estratificado_fino() {
     let scene = load(SPHERE, "esfera.txt");
-    let counter = Counter::new(Whitted::new(&scene.base));
+    let counter = Counter::new(Whitted::new(&scene));
     let adaptive = Adaptive::new(counter, 2, 6, 2.0 / 255.0).with_seed(3);
-    let fine = Jittered::new(Whitted::new(&scene.base), 6)
-        .with_seed(3)
-        .render();
+    let fine = Jittered::new(Whitted::new(&scene), 6).with_seed(3).render();
     let image = adaptive.render();
     let rays = adaptive.inner().primary_rays() as usize;
     let mut refined = 0;

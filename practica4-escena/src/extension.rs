@@ -1,72 +1,47 @@
 //! Cómo una práctica posterior añade palabras clave sin tocar esta.
 
-use std::ops::{Deref, DerefMut};
+use std::ops::DerefMut;
 
 use crate::{Line, SceneError, SceneKeywords, Warning};
 
-/// Una línea del archivo, tal como le llega a una extensión: la línea, la
-/// escena de la práctica anterior (para leerla también con ella, por ejemplo
-/// para revisar un `material` recién leído) y la lista de avisos.
-pub struct LineContext<'a, 'l, B> {
-    /// La escena de la práctica anterior.
-    pub base: &'a mut B,
-    /// La línea.
-    pub line: &'a Line<'l>,
-    /// Los avisos acumulados.
-    pub warnings: &'a mut Vec<Warning>,
-}
-
-/// Lo que una práctica añade a la escena `B` de la práctica anterior: sus
-/// datos nuevos (las luces, la profundidad…) y las palabras clave que los leen.
-/// `Default` da la extensión vacía, con sus valores por omisión.
+/// La «clase `Scene` modificada» de una práctica posterior: una escena que
+/// guarda la de la práctica anterior, se lee como ella (por `Deref`) y añade
+/// sus propios campos y palabras clave.
 ///
-/// No se usa sola: [`Extended<B, E>`] junta la escena anterior y la extensión
-/// y le pasa a `B` toda línea que la extensión no reconoce.
-pub trait SceneExtension<B>: Default {
+/// Quien la implementa escribe sólo lo nuevo: los campos (en su `struct`),
+/// sus valores por omisión (`Default`) y las líneas que leen sus palabras
+/// clave ([`SceneExtension::parse_line`]). Todo lo demás lo hace este
+/// rasgo: cualquier tipo que lo implementa es también una escena que se
+/// puede leer ([`SceneKeywords`]), que entrega cada línea primero a la
+/// extensión y, si no es suya, a la escena anterior.
+///
+/// La escena anterior se alcanza con `Deref`/`DerefMut`, que escribe la
+/// macro [`extends_scene!`](crate::extends_scene): así `scene.camera` (de la
+/// Práctica IV) y `scene.lights` (de la VI) se leen igual en cualquier
+/// práctica posterior.
+pub trait SceneExtension: Default + DerefMut<Target: SceneKeywords> {
     /// Las palabras clave nuevas (para sugerir la correcta ante una errata).
     const KEYWORDS: &'static [&'static str];
 
     /// Interpreta una línea si la palabra clave es suya: `Ok(false)` para
     /// dejársela a la escena anterior.
-    fn parse_line(&mut self, cx: LineContext<'_, '_, B>) -> Result<bool, SceneError>;
-
-    /// Comprobaciones al final del archivo, después de las de `base`.
-    fn finish(
+    fn parse_line(
         &mut self,
-        _base: &mut B,
-        _file: &str,
-        _warnings: &mut Vec<Warning>,
-    ) -> Result<(), SceneError> {
+        line: &Line<'_>,
+        warnings: &mut Vec<Warning>,
+    ) -> Result<bool, SceneError>;
+
+    /// Comprobaciones al final del archivo, después de las de la escena
+    /// anterior (que ya calculó, por ejemplo, la cámara).
+    fn finish(&mut self, _file: &str, _warnings: &mut Vec<Warning>) -> Result<(), SceneError> {
         Ok(())
     }
 }
 
-/// Una escena hecha de la escena `B` de una práctica anterior y de lo que le
-/// añade la extensión `E`.
-///
-/// Se lee como una sola escena: cada línea va primero a la extensión y, si no
-/// es suya, a `base`. Los campos de la extensión se leen directamente
-/// (`scene.lights`, gracias a `Deref`); los de la escena anterior, por `base`
-/// (`scene.base.objects`).
-#[derive(Debug, Clone)]
-pub struct Extended<B, E> {
-    /// La escena de la práctica anterior.
-    pub base: B,
-    /// Lo que añade esta práctica.
-    pub ext: E,
-}
-
-impl<B: SceneKeywords, E: SceneExtension<B>> SceneKeywords for Extended<B, E> {
-    fn empty() -> Self {
-        Extended {
-            base: B::empty(),
-            ext: E::default(),
-        }
-    }
-
+impl<S: SceneExtension> SceneKeywords for S {
     fn keywords(out: &mut Vec<&'static str>) {
-        B::keywords(out);
-        out.extend(E::KEYWORDS);
+        S::Target::keywords(out);
+        out.extend(S::KEYWORDS);
     }
 
     fn parse_line(
@@ -74,32 +49,47 @@ impl<B: SceneKeywords, E: SceneExtension<B>> SceneKeywords for Extended<B, E> {
         line: &Line<'_>,
         warnings: &mut Vec<Warning>,
     ) -> Result<bool, SceneError> {
-        let cx = LineContext {
-            base: &mut self.base,
-            line,
-            warnings,
-        };
-        if self.ext.parse_line(cx)? {
-            return Ok(true);
-        }
-        self.base.parse_line(line, warnings)
+        Ok(SceneExtension::parse_line(self, line, warnings)?
+            || SceneKeywords::parse_line(&mut **self, line, warnings)?)
     }
 
     fn finish(&mut self, file: &str, warnings: &mut Vec<Warning>) -> Result<(), SceneError> {
-        self.base.finish(file, warnings)?;
-        self.ext.finish(&mut self.base, file, warnings)
+        SceneKeywords::finish(&mut **self, file, warnings)?;
+        SceneExtension::finish(self, file, warnings)
     }
 }
 
-impl<B, E> Deref for Extended<B, E> {
-    type Target = E;
-    fn deref(&self) -> &E {
-        &self.ext
-    }
-}
+/// Hace que la escena `$scene`, con un campo `base` que guarda la escena
+/// `$base` de la práctica anterior, se lea como ella: implementa `Deref` y
+/// `DerefMut` hacia `base`.
+///
+/// ```
+/// # use practica4_escena as practica4;
+/// #[derive(Debug, Clone, Default)]
+/// pub struct Scene {
+///     base: practica4::Scene,
+///     /// Lo nuevo de esta práctica.
+///     pub background: f64,
+/// }
+/// practica4::extends_scene!(Scene => practica4::Scene);
+///
+/// let scene = Scene::default();
+/// assert_eq!(scene.width, 320); // un campo de la Práctica IV, sin `.base`
+/// ```
+#[macro_export]
+macro_rules! extends_scene {
+    ($scene:ty => $base:ty) => {
+        impl ::std::ops::Deref for $scene {
+            type Target = $base;
+            fn deref(&self) -> &$base {
+                &self.base
+            }
+        }
 
-impl<B, E> DerefMut for Extended<B, E> {
-    fn deref_mut(&mut self) -> &mut E {
-        &mut self.ext
-    }
+        impl ::std::ops::DerefMut for $scene {
+            fn deref_mut(&mut self) -> &mut $base {
+                &mut self.base
+            }
+        }
+    };
 }

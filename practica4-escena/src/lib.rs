@@ -1,16 +1,18 @@
 #![doc = include_str!("../README.md")]
 
 mod camera;
+mod checks;
 mod error;
 mod extension;
 mod parser;
 mod scene;
 
 pub use camera::{Camera, CameraError};
+pub use checks::{MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE};
 pub use error::{Location, SceneError, Warning};
-pub use extension::{Extended, LineContext, SceneExtension};
+pub use extension::SceneExtension;
 pub use parser::{Line, Loaded, SceneKeywords, Token, load_scene, parse_scene};
-pub use scene::{MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE, Scene};
+pub use scene::Scene;
 
 /// La práctica anterior: `practica4_escena::practica3::Sphere`.
 pub use practica3_primitivas as practica3;

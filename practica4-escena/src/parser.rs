@@ -300,11 +300,10 @@ fn number_hint(text: &str) -> String {
 ///
 /// Es la costura por la que las prácticas siguientes añaden palabras clave
 /// sin tocar esta: la escena de la Práctica VI contiene la de esta práctica,
-/// atiende `light` y le pasa todas las demás líneas.
-pub trait SceneKeywords: Sized {
-    /// La escena vacía, con los valores por omisión.
-    fn empty() -> Self;
-
+/// atiende `light` y le pasa todas las demás líneas (ver
+/// [`SceneExtension`](crate::SceneExtension)). `Default` da la escena
+/// vacía, con los valores por omisión.
+pub trait SceneKeywords: Default {
     /// Añade a `out` las palabras clave que entiende (las suyas y las de la
     /// escena que contiene), para sugerir la correcta cuando hay una errata.
     fn keywords(out: &mut Vec<&'static str>);
@@ -336,7 +335,7 @@ pub struct Loaded<S> {
 /// mensajes. Acepta finales de línea CRLF y una marca BOM de UTF-8 al inicio.
 pub fn parse_scene<S: SceneKeywords>(text: &str, file: &str) -> Result<Loaded<S>, SceneError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let mut scene = S::empty();
+    let mut scene = S::default();
     let mut warnings = Vec::new();
     for (index, raw) in text.split('\n').enumerate() {
         let raw = raw.strip_suffix('\r').unwrap_or(raw);

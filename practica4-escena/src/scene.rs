@@ -1,14 +1,9 @@
 use std::fmt::Write as _;
 
-use practica3_primitivas::{GeometryError, Material, Object, Object3D, Plane, Sphere, Vector3};
+use practica3_primitivas::{Material, Object, Object3D, Sphere, Vector3};
 
+use crate::checks::{self, SYNTAX_FOV, SYNTAX_IMAGE_SIZE, SYNTAX_PLANE, SYNTAX_SPHERE};
 use crate::{Camera, CameraError, Line, Location, SceneError, SceneKeywords, Warning};
-
-/// El lado más grande que se acepta para la imagen, en píxeles.
-pub const MAX_IMAGE_SIDE: u64 = 16_384;
-/// El número más grande de píxeles que se acepta (8192 × 8192): se comprueba
-/// antes de reservar memoria para la imagen.
-pub const MAX_IMAGE_PIXELS: u64 = 1 << 26;
 
 /// La escena de la Práctica IV: imagen, cámara, materiales y objetos.
 ///
@@ -50,14 +45,90 @@ pub struct Scene {
     seen: Vec<(&'static str, Location)>,
 }
 
-/// La forma de cada línea, para los mensajes de error.
-const SYNTAX_IMAGE_SIZE: &str = "image_size ANCHO ALTO";
-const SYNTAX_FOV: &str = "field_of_view GRADOS";
-const SYNTAX_MATERIAL: &str = "material R G B DIFFUSE SPECULAR SHININESS REFLECT TRANSMIT IOR";
-const SYNTAX_SPHERE: &str = "sphere MATERIAL X Y Z RADIO";
-const SYNTAX_PLANE: &str = "plane MATERIAL NX NY NZ D";
+/// Las palabras clave que sólo deben aparecer una vez (vale la última).
+const SINGLE: &[&str] = &[
+    "image_size",
+    "field_of_view",
+    "camera_position",
+    "camera_look",
+    "camera_up",
+];
 
 impl Scene {
+    // ANCHOR: parse_keyword
+    /// Lee una línea de la escena (el `case line[0]` del `parse` de la
+    /// tesis): guarda sus valores en el campo que corresponde y devuelve
+    /// `Ok(true)`, o `Ok(false)` si la palabra clave no es de esta práctica.
+    ///
+    /// Cada valor se lee con [`Line::number`], [`Line::integer`],
+    /// [`Line::vector`] o [`Line::color`], que ya dan el error con su línea y
+    /// su columna; las revisiones que la tesis no hace están en `checks`.
+    fn parse_keyword(
+        &mut self,
+        line: &Line<'_>,
+        warnings: &mut Vec<Warning>,
+    ) -> Result<bool, SceneError> {
+        match line.keyword() {
+            "image_size" => {
+                line.expect_args(2, SYNTAX_IMAGE_SIZE)?;
+                let (w, h) = (line.integer(0, "el ancho")?, line.integer(1, "el alto")?);
+                (self.width, self.height) = checks::image_size(line, w, h)?;
+            }
+            "field_of_view" => {
+                line.expect_args(1, SYNTAX_FOV)?;
+                self.fov = checks::field_of_view(line, line.number(0)?)?;
+            }
+            "camera_position" => {
+                line.expect_args(3, "camera_position X Y Z")?;
+                self.cam_pos = line.vector(0)?;
+            }
+            "camera_look" => {
+                line.expect_args(3, "camera_look X Y Z")?;
+                self.cam_look = line.vector(0)?;
+            }
+            "camera_up" => {
+                line.expect_args(3, "camera_up X Y Z")?;
+                self.cam_up = line.vector(0)?;
+            }
+            "material" => {
+                checks::material_args(line, warnings)?;
+                let m = Material {
+                    color: line.color(0)?,
+                    diffuse: line.number(3)?,
+                    specular: line.number(4)?,
+                    shininess: line.number(5)?,
+                    reflect: line.number(6)?,
+                    transmit: line.number(7)?,
+                    ior: line.number(8)?,
+                };
+                self.materials.push(checks::material(line, m, warnings)?);
+            }
+            "sphere" => {
+                line.expect_args(5, SYNTAX_SPHERE)?;
+                let material = line.integer(0, "el índice de material")? as usize;
+                let sphere = Sphere::new(material, line.vector(1)?, line.number(4)?)
+                    .map_err(|e| line.error_at(4, e.to_string()))?;
+                self.objects.push(sphere.into());
+            }
+            "plane" => {
+                line.expect_args(5, SYNTAX_PLANE)?;
+                let material = line.integer(0, "el índice de material")? as usize;
+                let plane = checks::plane(line, material, line.vector(1)?, line.number(4)?)?;
+                self.objects.push(plane.into());
+            }
+            _ => return Ok(false),
+        }
+        Ok(true)
+    }
+    // ANCHOR_END: parse_keyword
+
+    /// La geometría de la escena, la que recorre el trazador desde la
+    /// Práctica V: los materiales y los objetos. Las escenas de las prácticas
+    /// posteriores la dan igual (`scene.world()`), porque se leen como esta.
+    pub fn world(&self) -> &Scene {
+        self
+    }
+
     /// Registra una palabra clave que sólo debe aparecer una vez; avisa si se repite.
     fn once(&mut self, line: &Line<'_>, key: &'static str, warnings: &mut Vec<Warning>) {
         if let Some((_, first)) = self.seen.iter().find(|(k, _)| *k == key) {
@@ -72,81 +143,6 @@ impl Scene {
 
     fn seen_at(&self, key: &str) -> Option<&Location> {
         self.seen.iter().find(|(k, _)| *k == key).map(|(_, l)| l)
-    }
-
-    /// `material r g b diffuse specular shininess reflect transmit ior`.
-    fn parse_material(
-        line: &Line<'_>,
-        warnings: &mut Vec<Warning>,
-    ) -> Result<Material, SceneError> {
-        if line.args().len() == 10 {
-            // Proyecto I escribe diez números (fe de erratas PI-1).
-            line.number(9)?;
-            warnings.push(line.warning_at(
-                9,
-                format!(
-                    "«material» lleva 9 valores y aquí hay 10: el décimo se ignora; la forma es: {SYNTAX_MATERIAL}"
-                ),
-            ));
-        } else {
-            line.expect_args(9, SYNTAX_MATERIAL)?;
-        }
-        let m = Material {
-            color: line.color(0)?,
-            diffuse: line.number(3)?,
-            specular: line.number(4)?,
-            shininess: line.number(5)?,
-            reflect: line.number(6)?,
-            transmit: line.number(7)?,
-            ior: line.number(8)?,
-        };
-        Scene::check_material(line, &m, warnings)?;
-        Ok(m)
-    }
-
-    /// Los valores de un material que las prácticas VI y VIII usarán: se
-    /// revisan al leerlos, con la línea y la columna de cada uno.
-    fn check_material(
-        line: &Line<'_>,
-        m: &Material,
-        warnings: &mut Vec<Warning>,
-    ) -> Result<(), SceneError> {
-        if !(0.0..=1.0).contains(&m.reflect) {
-            let effect = if m.reflect < 0.0 {
-                "un reflejo negativo resta luz a la superficie"
-            } else {
-                "el reflejo tendrá más luz que la que recibe"
-            };
-            warnings.push(line.warning_at(
-                6,
-                format!("reflect = {} está fuera de [0, 1]; {effect}", m.reflect),
-            ));
-        }
-        if !(0.0..=1.0).contains(&m.transmit) {
-            warnings.push(line.warning_at(
-                7,
-                format!(
-                    "transmit = {} está fuera de [0, 1] (1 es transparente, 0 opaco)",
-                    m.transmit
-                ),
-            ));
-        }
-        if m.transmit > 0.0 && m.ior <= 0.0 {
-            // Fe de erratas VIII-6: con ior 0 la tesis se salta la refracción sin avisar.
-            return Err(line.error_at(
-                8,
-                format!(
-                    "un material transparente (transmit = {}) necesita un índice de refracción positivo, se encontró ior = {} (el aire es 1, el vidrio 1.5)",
-                    m.transmit, m.ior
-                ),
-            ));
-        }
-        Ok(())
-    }
-
-    fn push_object(&mut self, line: &Line<'_>, object: Object) {
-        self.material_refs.push(line.location_of(0));
-        self.objects.push(object);
     }
 
     /// Una descripción legible de la escena (la que pide la Tabla 2.4.1).
@@ -202,8 +198,9 @@ impl Scene {
     }
 }
 
-impl SceneKeywords for Scene {
-    fn empty() -> Scene {
+impl Default for Scene {
+    /// La escena vacía, con los valores por omisión.
+    fn default() -> Scene {
         let (width, height, fov) = (320, 240, 60.0);
         // camera_position y camera_look son obligatorias: estos valores sólo
         // sirven para que la escena vacía tenga una cámara válida.
@@ -224,7 +221,9 @@ impl SceneKeywords for Scene {
             seen: Vec::new(),
         }
     }
+}
 
+impl SceneKeywords for Scene {
     fn keywords(out: &mut Vec<&'static str>) {
         out.extend([
             "image_size",
@@ -238,93 +237,26 @@ impl SceneKeywords for Scene {
         ]);
     }
 
-    // ANCHOR: parse_line
+    /// `Scene::parse_keyword` (la región de la práctica), y además lo que sirve para los mensajes:
+    /// dónde se nombró el material de cada objeto y si una palabra clave
+    /// única se repite.
     fn parse_line(
         &mut self,
         line: &Line<'_>,
         warnings: &mut Vec<Warning>,
     ) -> Result<bool, SceneError> {
-        match line.keyword() {
-            "image_size" => {
-                line.expect_args(2, SYNTAX_IMAGE_SIZE)?;
-                let w = line.integer(0, "el ancho")?;
-                let h = line.integer(1, "el alto")?;
-                for (i, v) in [(0, w), (1, h)] {
-                    if v == 0 || v > MAX_IMAGE_SIDE {
-                        return Err(line.error_at(
-                            i,
-                            format!("cada lado de la imagen debe medir entre 1 y {MAX_IMAGE_SIDE} píxeles, se encontró {v}"),
-                        ));
-                    }
-                }
-                if w * h > MAX_IMAGE_PIXELS {
-                    return Err(line.error(format!(
-                        "la imagen de {w}×{h} tendría {} píxeles; el máximo es {MAX_IMAGE_PIXELS} (8192×8192)",
-                        w * h
-                    )));
-                }
-                self.once(line, "image_size", warnings);
-                (self.width, self.height) = (w as usize, h as usize);
-            }
-            "field_of_view" => {
-                line.expect_args(1, SYNTAX_FOV)?;
-                let fov = line.number(0)?;
-                if !(fov > 0.0 && fov < 180.0) {
-                    return Err(line.error_at(0, CameraError::FieldOfView(fov).to_string()));
-                }
-                self.once(line, "field_of_view", warnings);
-                self.fov = fov;
-            }
-            key @ ("camera_position" | "camera_look" | "camera_up") => {
-                line.expect_args(3, &format!("{key} X Y Z"))?;
-                let v = line.vector(0)?;
-                let (key, slot) = match key {
-                    "camera_position" => ("camera_position", &mut self.cam_pos),
-                    "camera_look" => ("camera_look", &mut self.cam_look),
-                    _ => ("camera_up", &mut self.cam_up),
-                };
-                *slot = v;
-                self.once(line, key, warnings);
-            }
-            "material" => {
-                let m = Scene::parse_material(line, warnings)?;
-                self.materials.push(m);
-            }
-            "sphere" => {
-                line.expect_args(5, SYNTAX_SPHERE)?;
-                let material = line.integer(0, "el índice de material")? as usize;
-                let sphere = Sphere::new(material, line.vector(1)?, line.number(4)?)
-                    .map_err(|e| line.error_at(4, e.to_string()))?;
-                self.push_object(line, sphere.into());
-            }
-            "plane" => {
-                line.expect_args(5, SYNTAX_PLANE)?;
-                let material = line.integer(0, "el índice de material")? as usize;
-                let (normal, d) = (line.vector(1)?, line.number(4)?);
-                // Dividir todo entre la mayor componente describe el mismo
-                // plano y evita que |n| se desborde (1e200) o se anule (1e-200).
-                let scale = normal.max_abs();
-                let (normal, d) = if scale > 0.0 {
-                    (normal / scale, d / scale)
-                } else {
-                    (normal, d)
-                };
-                let plane = Plane::new(material, normal, d).map_err(|e| match e {
-                    GeometryError::Distance(_) => line.error_at(
-                        4,
-                        "la distancia del plano es demasiado grande comparada con su normal",
-                    ),
-                    _ => {
-                        line.error_at(1, "la normal del plano no puede ser el vector cero (0 0 0)")
-                    }
-                })?;
-                self.push_object(line, plane.into());
-            }
-            _ => return Ok(false),
+        let objects = self.objects.len();
+        if !self.parse_keyword(line, warnings)? {
+            return Ok(false);
+        }
+        if self.objects.len() > objects {
+            self.material_refs.push(line.location_of(0));
+        }
+        if let Some(key) = SINGLE.iter().find(|k| **k == line.keyword()) {
+            self.once(line, key, warnings);
         }
         Ok(true)
     }
-    // ANCHOR_END: parse_line
 
     fn finish(&mut self, file: &str, _warnings: &mut Vec<Warning>) -> Result<(), SceneError> {
         for (object, at) in self.objects.iter().zip(&self.material_refs) {

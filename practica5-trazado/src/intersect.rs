@@ -72,28 +72,11 @@ impl Intersect for Sphere {
     /// - se prueban las dos raíces, la cercana y la lejana, para que un rayo
     ///   que sale de dentro de la esfera la encuentre (V-3); la segunda raíz
     ///   sale de `t₀·t₁ = |f|² − r²`, sin restar números parecidos.
-    ///
-    /// Antes, dos descartes baratos que no cambian el resultado: si el origen
-    /// está fuera (`|f|² > r²`) y el rayo se aleja del centro (`f·d > 0`),
-    /// las dos raíces son negativas; y si el discriminante con cancelación es
-    /// negativo por mucho más que su error posible, tampoco hay choque.
     fn intersect(&self, ray: &Ray) -> Option<f64> {
         let f = ray.origin - self.center;
         let b = f.dot(ray.direction);
         let r2 = self.radius * self.radius;
-        let f2 = f.dot(f);
-        let c = f2 - r2;
-        if c > 0.0 && b > 0.0 {
-            return None;
-        }
-        // `b² − c` es el discriminante con cancelación: su error de redondeo
-        // es menor que 1e-15·(b² + |f|² + r²). Si queda claramente negativo, el
-        // rayo no toca la esfera; sólo cerca de la silueta hace falta la forma
-        // exacta.
-        let b2 = b * b;
-        if b2 - c < -1e-12 * (b2 + f2 + r2) {
-            return None;
-        }
+        let c = f.dot(f) - r2;
         let perpendicular = f - ray.direction * b;
         let disc = r2 - perpendicular.dot(perpendicular);
         // Negativo: no hay choque (V-1); NaN (un rayo con NaN): tampoco.
@@ -123,37 +106,108 @@ impl Intersect for Plane {
     // ANCHOR_END: plane_intersect
 }
 
+/// `true` si el rayo seguro no toca la esfera, con dos pruebas baratas y
+/// exactas que no son de la tesis (van antes de [`Sphere::intersect`] para
+/// ahorrar la raíz y la forma estable del discriminante, porque casi todos
+/// los rayos no tocan casi ninguna esfera):
+/// - si el origen está fuera (`|f|² > r²`) y el rayo se aleja del centro
+///   (`f·d > 0`), las dos raíces son negativas;
+/// - `b² − c` es el discriminante con cancelación: su error de redondeo es
+///   menor que 1e-15·(b² + |f|² + r²); si queda negativo por mucho más que
+///   eso, el rayo no toca la esfera. Sólo cerca de la silueta hace falta la
+///   forma exacta.
+fn surely_misses(sphere: &Sphere, ray: &Ray) -> bool {
+    let f = ray.origin - sphere.center;
+    let b = f.dot(ray.direction);
+    let r2 = sphere.radius * sphere.radius;
+    let f2 = f.dot(f);
+    let c = f2 - r2;
+    let b2 = b * b;
+    (c > 0.0 && b > 0.0) || b2 - c < -1e-12 * (b2 + f2 + r2)
+}
+
 impl Intersect for Object {
     fn intersect(&self, ray: &Ray) -> Option<f64> {
         match self {
+            Object::Sphere(s) if surely_misses(s, ray) => None,
             Object::Sphere(s) => s.intersect(ray),
             Object::Plane(p) => p.intersect(ray),
         }
     }
 }
 
-/// Una intersección ya resuelta: dónde, con qué y con qué normal.
+/// Una intersección ya resuelta: dónde, con qué y cómo es la superficie ahí.
+///
+/// Es también lo que una superficie da al sombreado: las primitivas de la
+/// tesis sólo necesitan la normal, pero una malla suavizada (tema 4.1) da
+/// además una normal de sombreado interpolada, y una textura (tema 4.2) lee
+/// las coordenadas `uv`. Las primitivas de la tesis usan [`Hit::new`], que
+/// deja la normal de sombreado igual a la geométrica y `uv` en (0, 0).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Hit {
     /// La distancia recorrida por el rayo.
     pub distance: f64,
     /// El punto de intersección.
     pub point: Vector3,
-    /// La normal exterior unitaria del objeto en ese punto (no se voltea
-    /// hacia el rayo: quien sombrea decide).
+    /// La normal geométrica: exterior y unitaria (no se voltea hacia el
+    /// rayo: quien sombrea decide). De ella salen los rayos secundarios, del
+    /// lado correcto de la superficie.
     pub normal: Vector3,
+    /// La normal con la que se ilumina (Phong, reflexión, refracción):
+    /// la geométrica, salvo en superficies que la interpolan.
+    pub shading_normal: Vector3,
+    /// Coordenadas de la superficie en el punto (las de textura en el tema
+    /// 4.2, las baricéntricas de un triángulo en el 4.1); (0, 0) si la
+    /// primitiva no las define.
+    pub uv: [f64; 2],
     /// El índice del objeto.
     pub object: usize,
     /// El índice de su material.
     pub material: usize,
 }
 
+impl Hit {
+    /// La intersección con un objeto de normal `normal` en el punto `point`,
+    /// a distancia `distance`: la normal de sombreado es la misma y `uv` es
+    /// (0, 0).
+    pub fn new(
+        distance: f64,
+        point: Vector3,
+        normal: Vector3,
+        object: usize,
+        material: usize,
+    ) -> Hit {
+        Hit {
+            distance,
+            point,
+            normal,
+            shading_normal: normal,
+            uv: [0.0, 0.0],
+            object,
+            material,
+        }
+    }
+}
+
 /// Lo que el trazador necesita de una escena: materiales y búsqueda de
-/// intersecciones. Las escenas con primitivas nuevas (capítulo 4) lo
-/// implementan y el resto del trazador no cambia.
+/// intersecciones.
+///
+/// Es la costura del capítulo 4: un mundo con primitivas nuevas (triángulos,
+/// mallas) o con una estructura de aceleración lo implementa, y los
+/// trazadores de las prácticas VI a IX, que sólo piden un `W: World`, lo
+/// recorren sin cambiar. Como cada búsqueda sólo acepta distancias menores
+/// que `ray.distance`, un mundo hecho de varias partes busca en una y
+/// después en la siguiente: la segunda sólo encuentra lo que esté más cerca.
 pub trait World {
     /// Los materiales.
     fn materials(&self) -> &[Material];
+
+    /// El material de la superficie en el punto `hit`: el de la lista, salvo
+    /// en un mundo con texturas (tema 4.2), donde el color cambia de un punto
+    /// a otro. Es lo que usa el sombreado.
+    fn material_at(&self, hit: &Hit) -> Material {
+        self.materials()[hit.material]
+    }
 
     /// El objeto más cercano que toca el rayo (con `0 < t < ray.distance`);
     /// actualiza `ray.distance` y `ray.object`, como el `intersect` de la tesis.
@@ -172,21 +226,23 @@ impl World for Scene {
 
     // ANCHOR: closest_hit
     fn closest_hit(&self, ray: &mut Ray) -> Option<Hit> {
+        let mut closest = None;
         for (i, object) in self.objects.iter().enumerate() {
             if let Some(t) = object.intersect(ray) {
                 ray.distance = t;
                 ray.object = Some(i);
+                closest = Some(object);
             }
         }
-        let object = &self.objects[ray.object?];
+        let object = closest?;
         let point = ray.point_at(ray.distance);
-        Some(Hit {
-            distance: ray.distance,
+        Some(Hit::new(
+            ray.distance,
             point,
-            normal: object.get_normal(point),
-            object: ray.object?,
-            material: object.material(),
-        })
+            object.get_normal(point),
+            ray.object?,
+            object.material(),
+        ))
     }
     // ANCHOR_END: closest_hit
 

@@ -111,7 +111,7 @@ impl<W: World> Raytracer for Raycaster<'_, W> {
     // ANCHOR: trace
     fn trace(&self, ray: &mut Ray, _depth: u32) -> Color {
         match self.world.closest_hit(ray) {
-            Some(hit) => self.world.materials()[hit.material].color,
+            Some(hit) => self.world.material_at(&hit).color,
             None => Color::BLACK,
         }
     }

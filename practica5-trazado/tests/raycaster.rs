@@ -194,13 +194,7 @@ impl World for Fog {
     fn closest_hit(&self, ray: &mut Ray) -> Option<Hit> {
         ray.distance = 1.0;
         ray.object = Some(0);
-        Some(Hit {
-            distance: 1.0,
-            point: ray.point_at(1.0),
-            normal: -ray.direction,
-            object: 0,
-            material: 1,
-        })
+        Some(Hit::new(1.0, ray.point_at(1.0), -ray.direction, 0, 1))
     }
 
     fn for_each_blocker(&self, _ray: &Ray, visit: &mut dyn FnMut(usize) -> bool) {

@@ -3,10 +3,8 @@
 mod light;
 mod shading;
 
-pub use light::{Light, LightType, Lights, Scene};
-pub use shading::{
-    LightOnly, LightShading, LitScene, OFFSET_SCALE, Shade, Shaded, calculate_shadow, offset_point,
-};
+pub use light::{Light, LightType, Scene};
+pub use shading::{LightShading, LitScene, OFFSET_SCALE, calculate_shadow, offset_point};
 
 /// El proyecto anterior, por su nombre: `practica6_luces::proyecto1::Raycaster`.
 pub use proyecto1;

@@ -1,6 +1,4 @@
-use proyecto1::{
-    Color, Extended, Line, LineContext, SceneError, SceneExtension, Vector3, Warning, practica4,
-};
+use proyecto1::{Color, Line, SceneError, SceneExtension, Vector3, Warning, practica4};
 
 /// El tipo de una luz.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -32,17 +30,21 @@ pub struct Light {
     pub color: Color,
 }
 
-/// Lo que la Práctica VI añade a la escena: las luces, con la palabra clave
+/// La escena de la Práctica VI (la «clase `Scene` modificada» de la tesis):
+/// la de la Práctica IV más las luces, que se leen con la palabra clave
 /// `light TIPO x y z r g b` (`TIPO`: `ambient` o `point`).
+///
+/// Se lee como la de la Práctica IV: `scene.camera`, `scene.objects`…
+/// (por `Deref`), y las luces son `scene.lights`.
 #[derive(Debug, Clone, Default)]
-pub struct Lights {
+pub struct Scene {
+    /// La escena de la Práctica IV.
+    base: practica4::Scene,
     /// Las luces, en el orden del archivo.
     pub lights: Vec<Light>,
 }
 
-/// La escena de la Práctica VI: la de la Práctica IV (`scene.base`) más las
-/// luces (`scene.lights`).
-pub type Scene = Extended<practica4::Scene, Lights>;
+practica4::extends_scene!(Scene => practica4::Scene);
 
 const SYNTAX_LIGHT: &str = "light TIPO X Y Z R G B (TIPO: ambient o point)";
 
@@ -96,17 +98,18 @@ fn parse_light(line: &Line<'_>, warnings: &mut Vec<Warning>) -> Result<Light, Sc
 // ANCHOR_END: parse_light
 
 // ANCHOR: light_keyword
-impl SceneExtension<practica4::Scene> for Lights {
+impl SceneExtension for Scene {
     const KEYWORDS: &'static [&'static str] = &["light"];
 
     fn parse_line(
         &mut self,
-        cx: LineContext<'_, '_, practica4::Scene>,
+        line: &Line<'_>,
+        warnings: &mut Vec<Warning>,
     ) -> Result<bool, SceneError> {
-        if cx.line.keyword() != "light" {
+        if line.keyword() != "light" {
             return Ok(false);
         }
-        self.lights.push(parse_light(cx.line, cx.warnings)?);
+        self.lights.push(parse_light(line, warnings)?);
         Ok(true)
     }
 }

@@ -58,7 +58,7 @@ pub fn calculate_shadow<W: World + ?Sized>(
 // ANCHOR_END: calculate_shadow
 
 /// Lo que necesitan los trazadores con luces (VI, VII, VIII): los objetos y
-/// materiales, las luces y la cámara.
+/// materiales (`world`, cualquier [`World`]), las luces y la cámara.
 #[derive(Debug, Clone, Copy)]
 pub struct LitScene<'a, W = practica4::Scene> {
     /// Los objetos y materiales.
@@ -70,66 +70,43 @@ pub struct LitScene<'a, W = practica4::Scene> {
 }
 
 impl<'a> LitScene<'a> {
-    /// Las partes de una escena de la Práctica VI.
+    /// Las partes de una escena de la Práctica VI (o de una posterior).
     pub fn new(scene: &'a Scene) -> LitScene<'a> {
         LitScene {
-            world: &scene.base,
+            world: scene.world(),
             lights: &scene.lights,
-            camera: &scene.base.camera,
+            camera: &scene.camera,
         }
     }
 }
 
-/// Cómo se sombrea el punto que toca un rayo: lo único que cambia entre los
-/// trazadores sin recursión de las prácticas VI y VII.
-pub trait Shade<W> {
-    /// El color que trae `ray` en la escena `lit` (el `trace` de la tesis).
-    fn trace(&self, lit: &LitScene<'_, W>, ray: &mut Ray) -> Color;
-}
-
-/// Un trazador sin recursión: la escena con luces y una forma de sombrear
-/// (`S`). Implementa [`Raytracer`] para cualquier `S` que implemente [`Shade`].
+/// El trazador de la Práctica VI: el color del material multiplicado por la
+/// luz que llega al punto (la ambiental más cada luz puntual por su factor
+/// de sombra). Todavía sin el ángulo de incidencia: eso es Phong (VII).
+/// `LightShading::new(&scene).render()`.
 #[derive(Debug, Clone, Copy)]
-pub struct Shaded<'a, S, W = practica4::Scene> {
+pub struct LightShading<'a, W = practica4::Scene> {
     /// Objetos, materiales, luces y cámara.
     pub lit: LitScene<'a, W>,
-    /// La forma de sombrear.
-    pub shader: S,
 }
 
-impl<'a, S: Default> Shaded<'a, S> {
+impl<'a> LightShading<'a> {
     /// El trazador de una escena de la Práctica VI.
-    pub fn new(scene: &'a Scene) -> Shaded<'a, S> {
-        Shaded {
+    pub fn new(scene: &'a Scene) -> LightShading<'a> {
+        LightShading {
             lit: LitScene::new(scene),
-            shader: S::default(),
         }
     }
 }
 
-impl<S: Shade<W>, W: World> Raytracer for Shaded<'_, S, W> {
+impl<W: World> Raytracer for LightShading<'_, W> {
     fn camera(&self) -> &Camera {
         self.lit.camera
     }
 
-    fn trace(&self, ray: &mut Ray, _depth: u32) -> Color {
-        self.shader.trace(&self.lit, ray)
-    }
-}
-
-/// El sombreado de la Práctica VI: el color del material multiplicado por la
-/// luz que llega al punto (la ambiental más cada luz puntual por su factor
-/// de sombra). Todavía sin el ángulo de incidencia: eso es Phong (VII).
-#[derive(Debug, Clone, Copy, Default)]
-pub struct LightOnly;
-
-/// El trazador de la Práctica VI: `LightShading::new(&scene).render()`.
-pub type LightShading<'a, W = practica4::Scene> = Shaded<'a, LightOnly, W>;
-
-impl<W: World> Shade<W> for LightOnly {
     // ANCHOR: trace
-    fn trace(&self, lit: &LitScene<'_, W>, ray: &mut Ray) -> Color {
-        let LitScene { world, lights, .. } = *lit;
+    fn trace(&self, ray: &mut Ray, _depth: u32) -> Color {
+        let LitScene { world, lights, .. } = self.lit;
         let Some(hit) = world.closest_hit(ray) else {
             return Color::BLACK;
         };
@@ -142,7 +119,7 @@ impl<W: World> Shade<W> for LightOnly {
                 LightType::Point => l.color * calculate_shadow(world, origin, l.position),
             };
         }
-        world.materials()[hit.material].color * light
+        world.material_at(&hit).color * light
     }
     // ANCHOR_END: trace
 }

@@ -120,7 +120,6 @@ fn sphere_scene(s: f64, extra: &str) -> (Scene, Vector3, f64) {
 fn cast(scene: &Scene, eye: Vector3, target: Vector3) -> (Ray, Hit) {
     let mut ray = Ray::new(eye, target - eye);
     let hit = scene
-        .base
         .closest_hit(&mut ray)
         .unwrap_or_else(|| panic!("el rayo de {eye:?} a {target:?} debe tocar la superficie"));
     (ray, hit)
@@ -175,12 +174,12 @@ fn self_shadowed(
     for _ in 0..SAMPLES {
         let (ray, hit) = plane_hit(&plane, p0, n, s, &mut rng);
         let light = light_above(&hit, elevation, s, &mut rng);
-        let shadow = calculate_shadow(&plane.base, origin_of(&ray, &hit, light), light);
+        let shadow = calculate_shadow(plane.world(), origin_of(&ray, &hit, light), light);
         bad.0 += usize::from(shadow != 1.0);
 
         let (ray, hit) = sphere_hit(&sphere, c, r, s, &mut rng);
         let light = light_above(&hit, elevation, s, &mut rng);
-        let shadow = calculate_shadow(&sphere.base, origin_of(&ray, &hit, light), light);
+        let shadow = calculate_shadow(sphere.world(), origin_of(&ray, &hit, light), light);
         bad.1 += usize::from(shadow != 1.0);
     }
     bad
@@ -272,7 +271,7 @@ fn shadow_with_blocker(blocked: &Scene, hit: &Hit, light: Vector3, s: f64) -> f6
         "el rayo debe tocar la superficie, no el obstáculo"
     );
     assert!((hit2.point - hit.point).module() < 1e-9 * s);
-    calculate_shadow(&blocked.base, offset_point(&hit2, -ray.direction), light)
+    calculate_shadow(blocked.world(), offset_point(&hit2, -ray.direction), light)
 }
 
 #[test]

@@ -72,8 +72,8 @@ fn la_escena_carga_con_la_escena_de_la_practica_vi() {
             .all(|w| w.message.contains("material"))
     );
     let scene = loaded.scene;
-    assert_eq!((scene.base.width, scene.base.height), (512, 512));
-    assert_eq!(scene.base.objects.len(), 5);
+    assert_eq!((scene.width, scene.height), (512, 512));
+    assert_eq!(scene.objects.len(), 5);
     assert_eq!(
         scene.lights.iter().map(|l| l.kind).collect::<Vec<_>>(),
         [LightType::Ambient, LightType::Point]

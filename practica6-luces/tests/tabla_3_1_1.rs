@@ -71,7 +71,6 @@ fn shadow_on_plane(objects: &[&str]) -> f64 {
         Vector3::new(-0.02, -0.01, -1.0),
     );
     let hit = scene
-        .base
         .closest_hit(&mut ray)
         .expect("el rayo debe tocar el plano");
     assert_eq!(hit.object, plane, "el rayo debe tocar el plano: {hit:?}");
@@ -87,7 +86,7 @@ fn shadow_on_plane(objects: &[&str]) -> f64 {
         .find(|l| l.kind == LightType::Point)
         .unwrap();
     assert_eq!(light.position, Vector3::new(0.0, 0.0, 10.0));
-    calculate_shadow(&scene.base, origin, light.position)
+    calculate_shadow(scene.world(), origin, light.position)
 }
 
 // --- Las filas de la tabla (fe de erratas §7, columna «correcto»). ---
@@ -182,8 +181,8 @@ fn el_rayo_de_sombra_se_detiene_en_la_luz() {
     let origin = Vector3::new(0.0, 0.0, 1e-9);
     let just_below = Vector3::new(0.0, 0.0, 5.4);
     let just_above = Vector3::new(0.0, 0.0, 5.6);
-    assert_eq!(calculate_shadow(&scene.base, origin, just_below), 0.5);
-    assert_eq!(calculate_shadow(&scene.base, origin, just_above), 0.25);
+    assert_eq!(calculate_shadow(scene.world(), origin, just_below), 0.5);
+    assert_eq!(calculate_shadow(scene.world(), origin, just_above), 0.25);
 }
 
 // --- La palabra clave `light`. ---
@@ -238,9 +237,9 @@ fn la_escena_de_la_practica_iv_sigue_intacta() {
         "material 1 0 0 1 0 0 0 0 1\nsphere 0 0 0 1 1\nlight point 0 0 9 1 1 1\nplane 0 0 0 1 0\n",
     )
     .unwrap();
-    assert_eq!(scene.base.objects.len(), 2);
-    assert_eq!(scene.base.materials.len(), 1);
-    assert_eq!(scene.base.cam_pos, Vector3::new(5.0, 5.0, 5.0));
+    assert_eq!(scene.objects.len(), 2);
+    assert_eq!(scene.materials.len(), 1);
+    assert_eq!(scene.cam_pos, Vector3::new(5.0, 5.0, 5.0));
 }
 
 #[test]

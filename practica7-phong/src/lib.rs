@@ -5,14 +5,18 @@ pub use practica6_luces as practica6;
 pub use practica6_luces::*;
 
 // ANCHOR: facing_normal
-/// La normal del lado de la superficie que ve el rayo: la exterior si el
-/// rayo llega por fuera, la contraria si llega por dentro (o por la cara
-/// trasera de un plano; fe de erratas VII-8).
+/// La normal de sombreado del lado de la superficie que ve el rayo: la
+/// exterior si el rayo llega por fuera, la contraria si llega por dentro (o
+/// por la cara trasera de un plano; fe de erratas VII-8).
+///
+/// El lado lo decide la normal geométrica `hit.normal`; la que se devuelve
+/// es `hit.shading_normal`, que en las primitivas de la tesis es la misma
+/// (una malla suavizada del tema 4.1 la interpola).
 pub fn facing_normal(hit: &Hit, direction: Vector3) -> Vector3 {
     if hit.normal.dot(direction) > 0.0 {
-        -hit.normal
+        -hit.shading_normal
     } else {
-        hit.normal
+        hit.shading_normal
     }
 }
 // ANCHOR_END: facing_normal
@@ -78,23 +82,34 @@ pub fn phong<W: World + ?Sized>(
 }
 // ANCHOR_END: phong
 
-/// El sombreado de la Práctica VII: [`phong`] en el punto más cercano.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct Phong;
-
 /// El trazador de la Práctica VII, Phong sin recursión:
 /// `PhongShading::new(&scene).render()` (la VII no añade palabras clave).
-pub type PhongShading<'a, W = practica4::Scene> = Shaded<'a, Phong, W>;
+#[derive(Debug, Clone, Copy)]
+pub struct PhongShading<'a, W = practica4::Scene> {
+    /// Objetos, materiales, luces y cámara.
+    pub lit: LitScene<'a, W>,
+}
 
-impl<W: World> Shade<W> for Phong {
+impl<'a> PhongShading<'a> {
+    /// El trazador de una escena de la Práctica VI.
+    pub fn new(scene: &'a Scene) -> PhongShading<'a> {
+        PhongShading {
+            lit: LitScene::new(scene),
+        }
+    }
+}
+
+impl<W: World> Raytracer for PhongShading<'_, W> {
+    fn camera(&self) -> &Camera {
+        self.lit.camera
+    }
+
     // ANCHOR: trace
-    fn trace(&self, lit: &LitScene<'_, W>, ray: &mut Ray) -> Color {
-        let LitScene { world, lights, .. } = *lit;
+    /// [`phong`] en el punto más cercano, con el material de ese punto.
+    fn trace(&self, ray: &mut Ray, _depth: u32) -> Color {
+        let LitScene { world, lights, .. } = self.lit;
         match world.closest_hit(ray) {
-            Some(hit) => {
-                let material = &world.materials()[hit.material];
-                phong(world, lights, &hit, ray.direction, material)
-            }
+            Some(hit) => phong(world, lights, &hit, ray.direction, &world.material_at(&hit)),
             None => Color::BLACK,
         }
     }

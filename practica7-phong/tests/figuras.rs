@@ -89,10 +89,10 @@ fn figura_3_2_3_carga_con_avisos() {
     assert_eq!(loaded.warnings.len(), 8, "{text}");
     insta::assert_snapshot!(text);
     let s = loaded.scene;
-    assert_eq!((s.base.width, s.base.height), (1024, 768));
+    assert_eq!((s.width, s.height), (1024, 768));
     assert_eq!(s.lights.len(), 3);
-    assert_eq!(s.base.objects.len(), 5);
-    assert_eq!(s.base.materials.len(), 5);
+    assert_eq!(s.objects.len(), 5);
+    assert_eq!(s.materials.len(), 5);
 }
 
 #[test]
@@ -130,12 +130,12 @@ fn shininess_0_de_la_figura_3_2_3_da_un_brillo_plano() {
     let s = resized("practica7-figura-3.2.3.txt", 128, 96);
     let tracer = PhongShading::new(&s);
     let hit_material_3 = |x: usize, y: usize| {
-        let camera = &s.base.camera;
+        let camera = &s.camera;
         let mut ray = practica7_phong::Ray::new(
             camera.position,
             camera.direction(x as f64 + 0.5, y as f64 + 0.5),
         );
-        let hit = practica7_phong::World::closest_hit(&s.base, &mut ray);
+        let hit = practica7_phong::World::closest_hit(s.world(), &mut ray);
         hit.is_some_and(|h| h.material == 3)
     };
     let mut bright = 0;

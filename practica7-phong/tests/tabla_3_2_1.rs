@@ -41,10 +41,7 @@ fn scene() -> Scene {
 /// El rayo de la tabla y su intersección con la esfera.
 fn hit(scene: &Scene) -> (Ray, Hit) {
     let mut ray = Ray::new(Vector3::new(0.0, 0.0, 5.0), Vector3::new(0.0, 0.0, -1.0));
-    let hit = scene
-        .base
-        .closest_hit(&mut ray)
-        .expect("el rayo toca la esfera");
+    let hit = scene.closest_hit(&mut ray).expect("el rayo toca la esfera");
     (ray, hit)
 }
 
@@ -65,7 +62,7 @@ fn only(scene: &Scene, kind: LightType) -> Vec<Light> {
 /// El color de Phong del punto de la tabla con otras luces u otro material.
 fn shade(scene: &Scene, lights: &[Light], material: &Material) -> Color {
     let (ray, hit) = hit(scene);
-    phong(&scene.base, lights, &hit, ray.direction, material)
+    phong(scene.world(), lights, &hit, ray.direction, material)
 }
 
 #[test]
@@ -96,7 +93,7 @@ fn vectores_l_r_y_productos() {
     assert_abs_diff_eq!(view.dot(r).powf(10.0), 0.03125, epsilon = 1e-12);
     // Nada tapa la luz.
     assert_eq!(
-        calculate_shadow(&s.base, offset_point(&hit, view), light.position),
+        calculate_shadow(s.world(), offset_point(&hit, view), light.position),
         1.0
     );
 }
@@ -104,7 +101,7 @@ fn vectores_l_r_y_productos() {
 #[test]
 fn termino_difuso() {
     let s = scene();
-    let mut m = s.base.materials[0];
+    let mut m = s.materials[0];
     m.specular = 0.0;
     let diffuse = shade(&s, &only(&s, LightType::Point), &m);
     assert_abs_diff_eq!(
@@ -117,7 +114,7 @@ fn termino_difuso() {
 #[test]
 fn termino_especular_del_color_de_la_luz() {
     let s = scene();
-    let mut m = s.base.materials[0];
+    let mut m = s.materials[0];
     m.diffuse = 0.0;
     let specular = shade(&s, &only(&s, LightType::Point), &m);
     // ks · (V·R)^10 = 0.5 / 32, igual en los tres canales: el brillo tiene el
@@ -128,14 +125,14 @@ fn termino_especular_del_color_de_la_luz() {
 #[test]
 fn termino_ambiental_tintado_por_el_material() {
     let s = scene();
-    let ambient = shade(&s, &only(&s, LightType::Ambient), &s.base.materials[0]);
+    let ambient = shade(&s, &only(&s, LightType::Ambient), &s.materials[0]);
     assert_abs_diff_eq!(ambient, Color::new(0.1, 0.05, 0.025), epsilon = 1e-12);
 }
 
 #[test]
 fn color_final_corregido() {
     let s = scene();
-    let c = shade(&s, &s.lights, &s.base.materials[0]);
+    let c = shade(&s, &s.lights, &s.materials[0]);
     assert_abs_diff_eq!(c, Color::new(0.681310, 0.348468, 0.182046), epsilon = EPS);
     // A 8 bits se redondea: 0.681310·255 = 173.73 → 174, 88.86 → 89,
     // 46.42 → 46. (La fe de erratas da 173 88 46: trunca, como la tesis.)
@@ -162,7 +159,7 @@ fn valor_del_codigo_de_la_tesis_sin_tintar_el_ambiental() {
     // multiplicarla por el color del material (fe de erratas VII-2). Con las
     // mismas partes da otro color: más claro en verde y azul.
     let s = scene();
-    let m = s.base.materials[0];
+    let m = s.materials[0];
     let points = only(&s, LightType::Point);
     let ambient_light = only(&s, LightType::Ambient)[0].color;
     let local = shade(&s, &points, &m); // difuso + especular
@@ -191,7 +188,7 @@ fn clear_plane(light: Vector3, view_from: Vector3, shininess: f64) -> (Scene, Ra
     );
     let s = parse_scene::<Scene>(&text, "plano.txt").unwrap().scene;
     let mut ray = Ray::new(view_from, -view_from);
-    let hit = s.base.closest_hit(&mut ray).unwrap();
+    let hit = s.closest_hit(&mut ray).unwrap();
     (s, ray, hit)
 }
 
@@ -204,28 +201,16 @@ fn luz_detras_de_la_superficie_no_ilumina_aunque_no_haya_sombra() {
         let (s, ray, hit) = clear_plane(light, v(0.0, 0.0, 5.0), 10.0);
         let origin = offset_point(&hit, -ray.direction);
         assert_eq!(
-            calculate_shadow(&s.base, origin, light),
+            calculate_shadow(s.world(), origin, light),
             1.0,
             "luz en {light:?}"
         );
-        let c = phong(
-            &s.base,
-            &s.lights,
-            &hit,
-            ray.direction,
-            &s.base.materials[0],
-        );
+        let c = phong(s.world(), &s.lights, &hit, ray.direction, &s.materials[0]);
         assert_eq!(c, Color::BLACK, "luz en {light:?}");
     }
     // Y la misma luz del lado bueno sí ilumina.
     let (s, ray, hit) = clear_plane(v(0.0, 3.0, 4.0), v(0.3, 0.2, 5.0), 10.0);
-    let c = phong(
-        &s.base,
-        &s.lights,
-        &hit,
-        ray.direction,
-        &s.base.materials[0],
-    );
+    let c = phong(s.world(), &s.lights, &hit, ray.direction, &s.materials[0]);
     assert!(c.r > 0.1, "{c:?}");
 }
 
@@ -237,26 +222,26 @@ fn shininess_0_da_un_brillo_plano() {
     let mut values = Vec::new();
     for view_from in [v(0.0, -1.0, 5.0), v(0.0, -4.0, 2.0), v(2.0, -3.0, 1.0)] {
         let (s, ray, hit) = clear_plane(v(0.0, 3.0, 4.0), view_from, 0.0);
-        let mut m = s.base.materials[0];
+        let mut m = s.materials[0];
         m.diffuse = 0.0;
-        let c = phong(&s.base, &s.lights, &hit, ray.direction, &m);
+        let c = phong(s.world(), &s.lights, &hit, ray.direction, &m);
         values.push(c);
         assert_abs_diff_eq!(c, Color::gray(0.5), epsilon = 1e-15);
     }
     // Con shininess 10 el brillo sí depende del ángulo.
     let spec = |view_from: Vector3| {
         let (s, ray, hit) = clear_plane(v(0.0, 3.0, 4.0), view_from, 10.0);
-        let mut m = s.base.materials[0];
+        let mut m = s.materials[0];
         m.diffuse = 0.0;
-        phong(&s.base, &s.lights, &hit, ray.direction, &m).r
+        phong(s.world(), &s.lights, &hit, ray.direction, &m).r
     };
     assert!((spec(v(0.0, -1.0, 5.0)) - spec(v(2.0, -3.0, 1.0))).abs() > 0.01);
     // Donde R·V < 0 (mirando desde el lado contrario al reflejo) no hay
     // brillo, tampoco con shininess 0: R = (0, −0.6, 0.8), V ≈ (0, 0.99, 0.12).
     let (s, ray, hit) = clear_plane(v(0.0, 3.0, 4.0), v(0.0, 4.0, 0.5), 0.0);
-    let mut m = s.base.materials[0];
+    let mut m = s.materials[0];
     m.diffuse = 0.0;
-    let c = phong(&s.base, &s.lights, &hit, ray.direction, &m);
+    let c = phong(s.world(), &s.lights, &hit, ray.direction, &m);
     assert_eq!(c, Color::BLACK);
     assert_eq!(values.len(), 3);
 }
@@ -275,15 +260,9 @@ fn la_cara_trasera_de_un_plano_usa_la_normal_volteada() {
         );
         let s = parse_scene::<Scene>(&text, "plano.txt").unwrap().scene;
         let mut ray = Ray::new(eye, v(0.1, 0.2, 0.0) - eye);
-        let hit = s.base.closest_hit(&mut ray).unwrap();
+        let hit = s.closest_hit(&mut ray).unwrap();
         let n = facing_normal(&hit, ray.direction);
-        let c = phong(
-            &s.base,
-            &s.lights,
-            &hit,
-            ray.direction,
-            &s.base.materials[0],
-        );
+        let c = phong(s.world(), &s.lights, &hit, ray.direction, &s.materials[0]);
         (hit, n, c)
     };
     let (front_hit, front_n, front) = shade_from(v(0.5, -1.0, 4.0), v(0.0, 3.0, 4.0));
@@ -307,7 +286,7 @@ fn la_cara_trasera_de_un_plano_usa_la_normal_volteada() {
 fn dentro_de_una_esfera_se_usa_la_normal_interior() {
     let s = scene();
     let mut ray = Ray::new(Vector3::ZERO, v(0.0, 0.0, 1.0));
-    let hit = s.base.closest_hit(&mut ray).unwrap();
+    let hit = s.closest_hit(&mut ray).unwrap();
     assert_abs_diff_eq!(hit.normal, v(0.0, 0.0, 1.0), epsilon = 1e-12);
     assert_abs_diff_eq!(
         facing_normal(&hit, ray.direction),
@@ -325,13 +304,7 @@ fn la_sombra_de_otro_objeto_escala_difuso_y_especular() {
         let s = parse_scene::<Scene>(&text, "sombra.txt").unwrap().scene;
         let (ray, hit) = hit(&s);
         assert_eq!(hit.object, 0);
-        phong(
-            &s.base,
-            &s.lights,
-            &hit,
-            ray.direction,
-            &s.base.materials[0],
-        )
+        phong(s.world(), &s.lights, &hit, ray.direction, &s.materials[0])
     };
     let ambient = Color::new(0.1, 0.05, 0.025);
     let full = Color::new(0.681310, 0.348468, 0.182046);

@@ -6,7 +6,7 @@ mod scene;
 
 pub use cutoff::{HALF_LEVEL, RadianceBound};
 pub use optics::{reflect, refract};
-pub use scene::{DEFAULT_DEPTH, Depth, MAX_DEPTH, Scene};
+pub use scene::{DEFAULT_DEPTH, MAX_DEPTH, Scene};
 
 /// La práctica anterior: `practica8_reflexion::practica7::phong`.
 pub use practica7_phong as practica7;
@@ -33,7 +33,7 @@ impl<'a> Whitted<'a> {
     /// El trazador de una escena de la Práctica VIII.
     pub fn new(scene: &'a Scene) -> Whitted<'a> {
         Whitted {
-            lit: LitScene::new(&scene.base),
+            lit: LitScene::new(scene),
             depth: scene.depth,
             min_weight: 0.0,
         }
@@ -72,9 +72,26 @@ impl<'a, W: World> Whitted<'a, W> {
         }
     }
 
-    /// Sigue un rayo secundario de peso `weight` que sale de `hit` en
-    /// dirección `direction`.
-    fn follow(&self, hit: &Hit, direction: Vector3, depth: u32, weight: f64) -> Color {
+    /// Sigue un rayo secundario que sale de `hit` en dirección `direction`,
+    /// hijo de un rayo de peso `weight` que tocó `material`: lo lanza desde
+    /// [`offset_point`] y devuelve el color que trae.
+    ///
+    /// Aquí vive la poda opcional del cuaderno, que no es de la tesis: el
+    /// hijo pesa `weight·(reflect⁺ + transmit⁺)` y, si pesa menos que
+    /// `self.min_weight`, no se lanza (negro). Con `min_weight = 0`, el valor
+    /// de [`Whitted::new`], nunca poda: es el algoritmo exhaustivo.
+    pub fn follow(
+        &self,
+        hit: &Hit,
+        material: &Material,
+        direction: Vector3,
+        depth: u32,
+        weight: f64,
+    ) -> Color {
+        let weight = weight * (material.reflect.max(0.0) + material.transmit.max(0.0));
+        if weight < self.min_weight {
+            return Color::BLACK;
+        }
         let mut ray = Ray::new(offset_point(hit, direction), direction);
         self.trace_weighted(&mut ray, depth + 1, weight)
     }
@@ -82,32 +99,36 @@ impl<'a, W: World> Whitted<'a, W> {
 
 impl<W: World> Whitted<'_, W> {
     // ANCHOR: trace
-    /// El color que trae un rayo de peso `weight` (1 el primario) que lleva
-    /// `depth` rebotes (0 el primario). Se lanzan rayos secundarios mientras
-    /// `depth < self.depth`, así que `depth N` en la escena permite N rebotes
-    /// (fe de erratas VIII-9: la tesis empieza en 1 y sólo permite N − 1), y
-    /// sólo si su peso llega a `self.min_weight`.
+    /// El color que trae un rayo que lleva `depth` rebotes (0 el primario):
+    /// Phong en el punto más cercano, más lo que traen el rayo reflejado y el
+    /// refractado, cada uno por su coeficiente. Se lanzan rayos secundarios
+    /// mientras `depth < self.depth`, así que `depth N` en la escena permite N
+    /// rebotes (fe de erratas VIII-9: la tesis empieza en 1 y sólo permite
+    /// N − 1).
+    ///
+    /// `weight` (1 el primario) sólo se le pasa a [`Whitted::follow`], que
+    /// lanza cada rayo secundario: es para la poda opcional del cuaderno, y
+    /// no cambia nada con el trazador de [`Whitted::new`].
     pub fn trace_weighted(&self, ray: &mut Ray, depth: u32, weight: f64) -> Color {
         let LitScene { world, lights, .. } = self.lit;
         let Some(hit) = world.closest_hit(ray) else {
             return Color::BLACK;
         };
-        let material = &world.materials()[hit.material];
-        let mut color = phong(world, lights, &hit, ray.direction, material);
-        let weight = weight * (material.reflect.max(0.0) + material.transmit.max(0.0));
-        if depth >= self.depth || weight < self.min_weight {
+        let m = world.material_at(&hit);
+        let mut color = phong(world, lights, &hit, ray.direction, &m);
+        if depth >= self.depth {
             return color;
         }
-        if material.reflect > 0.0 {
+        if m.reflect > 0.0 {
             let direction = reflect(ray.direction, facing_normal(&hit, ray.direction));
-            color += self.follow(&hit, direction, depth, weight) * material.reflect;
+            color += self.follow(&hit, &m, direction, depth, weight) * m.reflect;
         }
-        if material.transmit > 0.0 {
-            // Sin refracción posible (reflexión total interna), la luz transmitida
-            // se refleja.
-            let direction = refract(ray.direction, hit.normal, material.ior)
+        if m.transmit > 0.0 {
+            // Sin refracción posible (reflexión total interna), la luz
+            // transmitida se refleja.
+            let direction = refract(ray.direction, hit.shading_normal, m.ior)
                 .unwrap_or_else(|| reflect(ray.direction, facing_normal(&hit, ray.direction)));
-            color += self.follow(&hit, direction, depth, weight) * material.transmit;
+            color += self.follow(&hit, &m, direction, depth, weight) * m.transmit;
         }
         color
     }

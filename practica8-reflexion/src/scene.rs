@@ -1,4 +1,4 @@
-use practica7_phong::{Extended, LineContext, SceneError, SceneExtension, practica6};
+use practica7_phong::{Line, SceneError, SceneExtension, Warning, practica4, practica6};
 
 /// La profundidad por omisión (la de la tesis): 3 rebotes.
 pub const DEFAULT_DEPTH: u32 = 3;
@@ -6,34 +6,36 @@ pub const DEFAULT_DEPTH: u32 = 3;
 /// recursiva, y más allá la contribución es invisible.
 pub const MAX_DEPTH: u32 = 64;
 
-/// Lo que la Práctica VIII añade a la escena: `depth N`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Depth {
+/// La escena de la Práctica VIII: la de la VI (se lee como ella:
+/// `scene.lights`, `scene.camera`…) más la profundidad, `depth N`.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    /// La escena de la Práctica VI.
+    base: practica6::Scene,
     /// Rebotes máximos (`depth`); 0 es Phong sin reflejos.
     pub depth: u32,
 }
 
-/// La escena de la Práctica VIII: la de la VI (`scene.base`) más la
-/// profundidad (`scene.depth`).
-pub type Scene = Extended<practica6::Scene, Depth>;
+practica4::extends_scene!(Scene => practica6::Scene);
 
 // ANCHOR: depth_keyword
-impl Default for Depth {
-    fn default() -> Depth {
-        Depth {
+impl Default for Scene {
+    fn default() -> Scene {
+        Scene {
+            base: practica6::Scene::default(),
             depth: DEFAULT_DEPTH,
         }
     }
 }
 
-impl SceneExtension<practica6::Scene> for Depth {
+impl SceneExtension for Scene {
     const KEYWORDS: &'static [&'static str] = &["depth"];
 
     fn parse_line(
         &mut self,
-        cx: LineContext<'_, '_, practica6::Scene>,
+        line: &Line<'_>,
+        _warnings: &mut Vec<Warning>,
     ) -> Result<bool, SceneError> {
-        let line = cx.line;
         if line.keyword() != "depth" {
             return Ok(false);
         }

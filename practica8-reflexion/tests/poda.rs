@@ -41,13 +41,13 @@ fn load(text: &str) -> Scene {
 /// `level`.
 fn pixel(scene: &Scene, level: Option<f64>) -> (Color, u64) {
     let world = Counting {
-        scene: &scene.base.base,
+        scene,
         rays: Cell::new(0),
     };
     let lit = LitScene {
         world: &world,
-        lights: &scene.base.lights,
-        camera: &scene.base.base.camera,
+        lights: &scene.lights,
+        camera: &scene.camera,
     };
     let mut whitted = Whitted::from_lit(lit, scene.depth);
     if let Some(level) = level {
@@ -96,8 +96,8 @@ fn la_cota_acota_lo_que_trae_cada_rayo() {
         .replace("image_size 512 512", "image_size 48 48");
     for depth in [0, 1, 3, 10] {
         let mut scene = load(&text);
-        scene.ext.depth = depth;
-        let bound = RadianceBound::of(&scene.base.base.materials, &scene.base.lights);
+        scene.depth = depth;
+        let bound = RadianceBound::of(&scene.materials, &scene.lights);
         let limit = bound.radiance(depth);
         let image = Whitted::new(&scene).render();
         let brightest = image
@@ -126,7 +126,7 @@ fn sin_cota_no_se_poda() {
     // Una transmitancia mayor que 1 (sólo un aviso al leer) puede amplificar
     // la luz en cada sombra: no hay cota y no se poda nada.
     let scene = mirrors(20, "material 1 1 1 0 0 1 0 1.5 1\n");
-    let bound = RadianceBound::of(&scene.base.base.materials, &scene.base.lights);
+    let bound = RadianceBound::of(&scene.materials, &scene.lights);
     assert_eq!(bound.radiance(3), f64::INFINITY);
     assert_eq!(Whitted::new(&scene).with_cutoff(HALF_LEVEL).min_weight, 0.0);
     let (_, rays) = pixel(&scene, Some(HALF_LEVEL));

@@ -147,13 +147,7 @@ fn s5b_hit(aim: Vector3) -> (Ray, Hit) {
     let ray = Ray::new(EYE, CENTRE + aim - EYE);
     let t = sphere.intersect(&ray).expect("el rayo apunta a la esfera");
     let point = ray.point_at(t);
-    let hit = Hit {
-        distance: t,
-        point,
-        normal: (point - CENTRE).normalize(),
-        object: 0,
-        material: 0,
-    };
+    let hit = Hit::new(t, point, (point - CENTRE).normalize(), 0, 0);
     (ray, hit)
 }
 
@@ -342,8 +336,8 @@ fn whitted<'a>(scene: &'a Scene, world: &'a Recorder<'a>, depth: u32) -> Whitted
     Whitted {
         lit: LitScene {
             world,
-            lights: &scene.base.lights,
-            camera: &scene.base.base.camera,
+            lights: &scene.lights,
+            camera: &scene.camera,
         },
         depth,
         min_weight: 0.0,
@@ -363,7 +357,7 @@ sphere 0 1 0 1 1
 #[test]
 fn whitted_atraviesa_la_esfera_de_vidrio() {
     let scene = load::<Scene>(GLASS).scene;
-    let rec = Recorder::new(&scene.base.base);
+    let rec = Recorder::new(&scene);
     let tracer = whitted(&scene, &rec, 3);
     for aim in [Vector3::ZERO, v(0.0, 0.0, 0.55), v(0.5, 0.0, 0.45)] {
         let (primary, entry) = s5b_hit(aim);
@@ -411,7 +405,7 @@ fn whitted_sin_refraccion_posible_refleja() {
     // Un rayo rasante dentro de la esfera de vidrio: reflexión total interna,
     // la luz transmitida se refleja y el rayo sigue dentro.
     let scene = load::<Scene>(GLASS).scene;
-    let rec = Recorder::new(&scene.base.base);
+    let rec = Recorder::new(&scene);
     let tracer = whitted(&scene, &rec, 2);
     // Desde dentro, hacia +x: choca con la normal (0.6, 0, −0.8), a 53.13°
     // (más que el ángulo crítico, 41.8°), y cada reflejo conserva el ángulo.
@@ -457,7 +451,7 @@ fn depth_n_permite_n_rebotes() {
     for depth in [0u32, 1, 2, 3, 5, 10, MAX_DEPTH] {
         let scene = load::<Scene>(&mirrors(Some(&depth.to_string()))).scene;
         assert_eq!(scene.depth, depth);
-        let rec = Recorder::new(&scene.base.base);
+        let rec = Recorder::new(&scene);
         let tracer = whitted(&scene, &rec, scene.depth);
         let color = tracer.render_pixel(0, 0);
         let log = rec.take();
@@ -492,7 +486,7 @@ fn depth_por_omision_es_3() {
     assert_eq!(DEFAULT_DEPTH, 3);
     let scene = load::<Scene>(&mirrors(None)).scene;
     assert_eq!(scene.depth, 3);
-    let rec = Recorder::new(&scene.base.base);
+    let rec = Recorder::new(&scene);
     whitted(&scene, &rec, scene.depth).render_pixel(0, 0);
     assert_eq!(rec.take().len(), 4, "el primario y 3 rebotes");
     assert_abs_diff_eq!(
@@ -506,7 +500,7 @@ fn depth_por_omision_es_3() {
 fn depth_0_es_phong_sin_reflejos() {
     let scene = load::<Scene>(&mirrors(Some("0"))).scene;
     let w = Whitted::new(&scene);
-    let p = practica8_reflexion::PhongShading::new(&scene.base);
+    let p = practica8_reflexion::PhongShading::new(&scene);
     assert_eq!(w.render_pixel(0, 0), p.render_pixel(0, 0));
 }
 
@@ -655,7 +649,7 @@ fn figura_3_5_4_reflexion_y_refraccion() {
 
     // Lo que se ve en la figura: las esferas rojas reflejan (depth > 0 cambia
     // la imagen) y las verdes dejan ver lo que hay detrás.
-    let phong = practica8_reflexion::PhongShading::new(&scene.base).render();
+    let phong = practica8_reflexion::PhongShading::new(&scene).render();
     let changed = image
         .data
         .iter()
@@ -676,7 +670,7 @@ fn el_trazador_usa_la_camara_de_la_escena() {
     let scene = load::<Scene>(GLASS).scene;
     let w = Whitted::new(&scene);
     let camera: &Camera = w.camera();
-    assert_eq!(camera, &scene.base.base.camera);
+    assert_eq!(camera, &scene.camera);
     assert_eq!(w.lit.lights.len(), 1);
-    assert!(std::ptr::eq(w.lit.world, &scene.base.base));
+    assert!(std::ptr::eq(w.lit.world, scene.world()));
 }

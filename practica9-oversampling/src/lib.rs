@@ -9,32 +9,37 @@ pub const MAX_OVERSAMPLING: u64 = 256;
 /// A partir de cuántos rayos primarios se avisa que el render tardará mucho.
 pub const MANY_RAYS: u64 = 2_000_000_000;
 
-/// Lo que la Práctica IX añade a la escena: `oversampling N`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Oversampling {
+/// La escena de la Práctica IX: la de la VIII (se lee como ella:
+/// `scene.depth`, `scene.lights`, `scene.camera`…) más el sobremuestreo,
+/// `oversampling N`.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    /// La escena de la Práctica VIII.
+    base: practica8::Scene,
     /// Muestras por lado de cada píxel: N×N en total (por omisión 1).
     pub oversampling: u32,
 }
 
-/// La escena de la Práctica IX: la de la VIII (`scene.base`) más el
-/// sobremuestreo (`scene.oversampling`).
-pub type Scene = Extended<practica8::Scene, Oversampling>;
+practica4::extends_scene!(Scene => practica8::Scene);
 
 // ANCHOR: oversampling_keyword
-impl Default for Oversampling {
-    fn default() -> Oversampling {
-        Oversampling { oversampling: 1 }
+impl Default for Scene {
+    fn default() -> Scene {
+        Scene {
+            base: practica8::Scene::default(),
+            oversampling: 1,
+        }
     }
 }
 
-impl SceneExtension<practica8::Scene> for Oversampling {
+impl SceneExtension for Scene {
     const KEYWORDS: &'static [&'static str] = &["oversampling"];
 
     fn parse_line(
         &mut self,
-        cx: LineContext<'_, '_, practica8::Scene>,
+        line: &Line<'_>,
+        _warnings: &mut Vec<Warning>,
     ) -> Result<bool, SceneError> {
-        let line = cx.line;
         if line.keyword() != "oversampling" {
             return Ok(false);
         }
@@ -50,13 +55,8 @@ impl SceneExtension<practica8::Scene> for Oversampling {
         Ok(true)
     }
 
-    fn finish(
-        &mut self,
-        base: &mut practica8::Scene,
-        file: &str,
-        warnings: &mut Vec<Warning>,
-    ) -> Result<(), SceneError> {
-        let camera = &base.base.base.camera;
+    fn finish(&mut self, file: &str, warnings: &mut Vec<Warning>) -> Result<(), SceneError> {
+        let camera = &self.camera;
         let n = u64::from(self.oversampling);
         let rays = camera.width as u64 * camera.height as u64 * n * n;
         if rays >= MANY_RAYS {
@@ -92,7 +92,7 @@ impl<'a> Oversampled<Whitted<'a>> {
     /// El trazador completo de una escena de la Práctica IX.
     pub fn new(scene: &'a Scene) -> Oversampled<Whitted<'a>> {
         Oversampled {
-            inner: Whitted::new(&scene.base),
+            inner: Whitted::new(scene),
             n: scene.oversampling,
         }
     }

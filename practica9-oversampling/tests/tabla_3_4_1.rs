@@ -245,7 +245,7 @@ fn render_pixel_promedia_n_por_n_rayos_primarios() {
 fn oversampling_1_es_el_trazador_de_siempre() {
     let text = std::fs::read_to_string(FINAL).unwrap();
     let scene = load::<Scene>(&resize(&text, 48, 48, 1));
-    let plain = Whitted::new(&scene.base).render();
+    let plain = Whitted::new(&scene).render();
     let over = Oversampled::new(&scene);
     assert_eq!(over.n, 1);
     assert_eq!(
@@ -254,10 +254,7 @@ fn oversampling_1_es_el_trazador_de_siempre() {
         "N = 1: un rayo por el centro, igual que la Práctica VIII"
     );
     // `trace` es el del trazador envuelto.
-    let mut a = Ray::new(
-        scene.base.base.base.camera.position,
-        Vector3::new(-1.0, -1.0, -1.0),
-    );
+    let mut a = Ray::new(scene.camera.position, Vector3::new(-1.0, -1.0, -1.0));
     let mut b = a;
     assert_eq!(over.trace(&mut a, 0), over.inner.trace(&mut b, 0));
 }
@@ -465,7 +462,7 @@ fn oversampling_por_omision_es_1() {
     assert_eq!(load::<Scene>(&with(&max)).oversampling, 256);
     // Las palabras clave de las prácticas anteriores siguen funcionando.
     let scene = load::<Scene>(&with("depth 5\noversampling 2\nlight ambient 0 0 0 1 1 1"));
-    assert_eq!((scene.base.depth, scene.base.base.lights.len()), (5, 1));
+    assert_eq!((scene.depth, scene.lights.len()), (5, 1));
     let tracer = Oversampled::new(&scene);
     assert_eq!((tracer.n, tracer.inner.depth), (2, 5));
 }

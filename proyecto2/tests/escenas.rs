@@ -60,7 +60,7 @@ fn todas_las_escenas_se_renderizan_sin_nan() {
                     text = with_size(&text, w, h);
                 }
                 let (scene, image) = render(&text, &name);
-                let camera = &scene.base.base.base.camera;
+                let camera = &scene.camera;
                 if let Some(size) = size {
                     assert_eq!((image.width, image.height), size);
                 }
@@ -69,7 +69,7 @@ fn todas_las_escenas_se_renderizan_sin_nan() {
                 assert_eq!(bad, None, "{name}: píxel NaN o infinito");
                 // Sin luces, todo es negro (tesis L2917); con luces se ve algo.
                 let lit = image.data.iter().filter(|c| c.max_channel() > 0.05).count();
-                if scene.base.base.lights.is_empty() {
+                if scene.lights.is_empty() {
                     assert_eq!(lit, 0, "{name}: sin luces no debería verse nada");
                 } else {
                     assert!(
@@ -99,12 +99,12 @@ fn figura_3_5_6_implementacion_final_de_referencia() {
     let (scene, image) = render(&text, FINAL);
     // La escena tal como la imprime la tesis: 640×640, depth 5, oversampling 2.
     assert_eq!((image.width, image.height), (640, 640));
-    assert_eq!((scene.base.depth, scene.oversampling), (5, 2));
+    assert_eq!((scene.depth, scene.oversampling), (5, 2));
     assert!(image.data.iter().all(|c| c.is_finite()));
 
     // La esfera verde (3, 1.5, 0.8) queda a la IZQUIERDA y la roja (1, 3, 0.7)
     // a la derecha; en la tesis la imagen sale al revés (fe de erratas §11, IV-4).
-    let camera = &scene.base.base.base.camera;
+    let camera = &scene.camera;
     for (centre, left, is_colour) in [
         (
             Vector3::new(3.0, 1.5, 0.8),

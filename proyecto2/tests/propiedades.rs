@@ -153,12 +153,12 @@ fn la_misma_escena_a_otra_escala_da_la_misma_imagen() {
 fn escalar_cambia_las_coordenadas_y_nada_mas() {
     let text = reduced(FINAL, 8);
     let (a, b) = (load(&text), load(&scaled(&text, 1e6)));
-    let (ca, cb) = (&a.base.base.base.camera, &b.base.base.base.camera);
+    let (ca, cb) = (&a.camera, &b.camera);
     assert_abs_diff_eq!(cb.position, ca.position * 1e6, epsilon = 1e-6);
     assert_abs_diff_eq!(cb.vhor, ca.vhor, epsilon = 1e-12);
-    assert_eq!(a.base.base.base.materials, b.base.base.base.materials);
-    assert_eq!(b.base.base.lights[0].position, Vector3::new(-2e6, 1e6, 4e6));
-    assert_eq!(b.base.base.lights[0].color, a.base.base.lights[0].color);
+    assert_eq!(a.materials, b.materials);
+    assert_eq!(b.lights[0].position, Vector3::new(-2e6, 1e6, 4e6));
+    assert_eq!(b.lights[0].color, a.lights[0].color);
 }
 
 // ---------------------------------------------------------------------------

@@ -33,13 +33,13 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
-    let height = scene.base.base.base.base.camera.height;
+    let height = scene.camera.height;
     let mut first = None;
     println!("motor   hilos  segundos");
     for threads in counts {
         for engine in [Engine::Scoped, Engine::Rayon] {
             let raytracer = Parallel {
-                inner: Oversampled::new(&scene.base),
+                inner: Oversampled::new(&scene),
                 threads,
                 engine,
             };

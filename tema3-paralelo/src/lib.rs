@@ -7,7 +7,7 @@ mod tiles;
 
 pub use parallel::{Engine, Parallel, Progress, RowJob, for_each_row_rayon, for_each_row_scoped};
 pub use progress::StderrProgress;
-pub use threads::{MAX_THREADS, Scene, Threads, check_threads, default_threads, parse_threads};
+pub use threads::{MAX_THREADS, Scene, check_threads, default_threads, parse_threads};
 pub use tiles::{
     TILE_KEYWORD, Tile, TileInfo, check_tile_output, load_tile, merge_tiles, save_tile,
     scene_fingerprint,

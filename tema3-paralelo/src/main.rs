@@ -103,7 +103,7 @@ fn render(options: &Options, flags: &Flags) -> Result<(), String> {
                 tile,
                 width: camera.width,
                 height: camera.height,
-                scene: scene_fingerprint(&scene.base),
+                scene: scene_fingerprint(&scene),
             };
             save_tile(
                 &raytracer.render_lines_with_bar(rows),

@@ -95,7 +95,7 @@ impl<'a> Parallel<Oversampled<Whitted<'a>>> {
     /// máquina) y el esquema de la tesis.
     pub fn new(scene: &'a Scene) -> Parallel<Oversampled<Whitted<'a>>> {
         Parallel {
-            inner: Oversampled::new(&scene.base),
+            inner: Oversampled::new(scene),
             threads: scene.resolve(None),
             engine: Engine::Scoped,
         }

@@ -2,33 +2,35 @@
 
 use std::num::NonZeroUsize;
 
-use proyecto2::{Extended, LineContext, SceneError, SceneExtension};
+use proyecto2::{Line, SceneError, SceneExtension, Warning, practica4};
 
 /// El mayor número de hilos que se acepta, en la escena o con `--threads`:
 /// más allá, crear los hilos cuesta más de lo que reparten.
 pub const MAX_THREADS: u64 = 1024;
 
-/// Lo que el tema 4.3 añade a la escena: `threads N`.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct Threads {
+/// La escena del tema 4.3: la del Proyecto II (se lee como ella:
+/// `scene.oversampling`, `scene.camera`…) más el número de hilos,
+/// `threads N`.
+#[derive(Debug, Clone, Default)]
+pub struct Scene {
+    /// La escena del Proyecto II.
+    base: proyecto2::Scene,
     /// Los hilos que pide la escena; `None` si no tiene la línea `threads`
     /// (entonces se usan los núcleos de la máquina, ver [`default_threads`]).
     pub threads: Option<usize>,
 }
 
-/// La escena del tema 4.3: la del Proyecto II (`scene.base`) más el número de
-/// hilos (`scene.threads`).
-pub type Scene = Extended<proyecto2::Scene, Threads>;
+practica4::extends_scene!(Scene => proyecto2::Scene);
 
 // ANCHOR: threads_keyword
-impl SceneExtension<proyecto2::Scene> for Threads {
+impl SceneExtension for Scene {
     const KEYWORDS: &'static [&'static str] = &["threads"];
 
     fn parse_line(
         &mut self,
-        cx: LineContext<'_, '_, proyecto2::Scene>,
+        line: &Line<'_>,
+        _warnings: &mut Vec<Warning>,
     ) -> Result<bool, SceneError> {
-        let line = cx.line;
         let is_threads = line.keyword() == "threads";
         if is_threads {
             line.expect_args(1, "threads N")?;
@@ -40,7 +42,7 @@ impl SceneExtension<proyecto2::Scene> for Threads {
 }
 // ANCHOR_END: threads_keyword
 
-impl Threads {
+impl Scene {
     /// Los hilos con los que se renderiza: gana `flag` (la opción
     /// `--threads`), luego la línea `threads` de la escena y, si no hay
     /// ninguna, [`default_threads`].

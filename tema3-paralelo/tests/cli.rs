@@ -94,7 +94,7 @@ impl Workdir {
 /// `Image::save` como lo haría el programa `proyecto2`.
 fn proyecto2_png(dir: &Workdir, text: &str) -> Vec<u8> {
     let scene = parse_scene::<Scene>(text, "final.txt").unwrap().scene;
-    let image = render_with(&Oversampled::new(&scene.base), &mut |_, _| {});
+    let image = render_with(&Oversampled::new(&scene), &mut |_, _| {});
     let path = dir.0.join("referencia-proyecto2.png");
     image.save(&path).unwrap();
     let bytes = fs::read(&path).unwrap();
@@ -189,7 +189,7 @@ fn cuatro_trozos_unidos_son_la_imagen_de_un_solo_render() {
     let scene = parse_scene::<Scene>(&small_scene(), "final.txt")
         .unwrap()
         .scene;
-    let image = render_with(&Oversampled::new(&scene.base), &mut |_, _| {});
+    let image = render_with(&Oversampled::new(&scene), &mut |_, _| {});
     assert!(dir.read("desordenada.ppm") == image.to_ppm().into_bytes());
 }
 

@@ -26,12 +26,12 @@ fn figure(width: usize, height: usize) -> Scene {
 
 /// El render de un solo hilo del Proyecto II, sin barra de avance.
 fn sequential(scene: &Scene) -> Image {
-    render_with(&Oversampled::new(&scene.base), &mut |_, _| {})
+    render_with(&Oversampled::new(scene), &mut |_, _| {})
 }
 
 fn parallel(scene: &Scene, threads: usize, engine: Engine) -> Parallel<Oversampled<Whitted<'_>>> {
     Parallel {
-        inner: Oversampled::new(&scene.base),
+        inner: Oversampled::new(scene),
         threads,
         engine,
     }

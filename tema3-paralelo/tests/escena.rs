@@ -2,7 +2,7 @@
 //! rechaza y con qué mensaje.
 
 use tema3_paralelo::{
-    MAX_THREADS, Scene, Threads, check_threads, default_threads, parse_scene, parse_threads,
+    MAX_THREADS, Scene, check_threads, default_threads, parse_scene, parse_threads,
 };
 
 /// Una escena mínima con la línea `extra` en la línea 2.
@@ -25,7 +25,7 @@ fn threads_n_se_lee_y_es_opcional() {
         .unwrap()
         .scene;
     assert_eq!(scene.threads, Some(3));
-    assert_eq!(scene.base.base.base.base.camera.width, 8);
+    assert_eq!(scene.camera.width, 8);
     let scene = parse_scene::<Scene>(&scene_with(""), "hilos.txt")
         .unwrap()
         .scene;
@@ -34,13 +34,14 @@ fn threads_n_se_lee_y_es_opcional() {
     let text = include_str!("../../escenas/apendice2-1920x1200.txt");
     let scene = parse_scene::<Scene>(text, "apendice2.txt").unwrap().scene;
     assert_eq!(scene.threads, None);
-    assert_eq!(scene.base.oversampling, 2);
+    assert_eq!(scene.oversampling, 2);
 }
 
 #[test]
 fn la_opcion_gana_luego_la_escena_luego_la_maquina() {
-    let with = Threads { threads: Some(3) };
-    let without = Threads { threads: None };
+    let mut with = Scene::default();
+    with.threads = Some(3);
+    let without = Scene::default();
     assert_eq!(with.resolve(Some(5)), 5);
     assert_eq!(with.resolve(None), 3);
     assert_eq!(without.resolve(Some(1)), 1);

@@ -58,7 +58,7 @@ fn small(text: &str) -> Scene {
 
 /// Con una escena y su mundo del cuaderno y de la tesis: los dos paneles.
 fn pair<W: World>(scene: &Scene, thesis: &W, refraction: (Refraction, Refraction)) -> [Image; 2] {
-    let (geometry, lights) = (escenas::geometry(scene), escenas::lights(scene));
+    let (geometry, lights) = (scene.world(), &scene.lights);
     [
         draw(thesis, lights, &geometry.camera, refraction.0),
         draw(geometry, lights, &geometry.camera, refraction.1),
@@ -88,7 +88,7 @@ fn sphere_figures(dir: &Path) -> Result<(), String> {
     for (name, d, half) in [("esfera-1e8", 1e8, 4.0), ("esfera-1e9", 1e9, 24.0)] {
         let scene = far_sphere(d, half);
         let thesis = ThesisIntersections {
-            scene: escenas::geometry(&scene),
+            scene: scene.world(),
             version: SphereVersion::Anexo,
         };
         save(
@@ -108,7 +108,7 @@ fn acne_figure(dir: &Path) -> Result<(), String> {
     for k in [1.0, 1e6, 1e8] {
         let mut scene = small(FIGURA_3_5_6);
         escenas::scale(&mut scene, k);
-        let thesis = ThesisShadows::new(escenas::geometry(&scene), ShadowRule::ThesisEpsilon);
+        let thesis = ThesisShadows::new(scene.world(), ShadowRule::ThesisEpsilon);
         let [t, w] = pair(&scene, &thesis, (Refraction::Off, Refraction::Off));
         panels.push(t);
         if k == 1e8 {
@@ -124,8 +124,8 @@ fn acne_figure(dir: &Path) -> Result<(), String> {
 fn shadow_figure(dir: &Path) -> Result<(), String> {
     let last = small(FIGURA_3_5_6);
     let first = small(&escenas::planes_first(FIGURA_3_5_6));
-    let thesis_last = ThesisShadows::new(escenas::geometry(&last), ShadowRule::Thesis);
-    let thesis_first = ThesisShadows::new(escenas::geometry(&first), ShadowRule::Thesis);
+    let thesis_last = ThesisShadows::new(last.world(), ShadowRule::Thesis);
+    let thesis_first = ThesisShadows::new(first.world(), ShadowRule::Thesis);
     let [a, _] = pair(&last, &thesis_last, (Refraction::Off, Refraction::Off));
     let [b, c] = pair(&first, &thesis_first, (Refraction::Off, Refraction::Off));
     save(dir, "sombras-orden", &side_by_side(&[a, b, c]))
@@ -216,7 +216,7 @@ fn angle_chart() -> Image {
 
 fn refraction_figures(dir: &Path) -> Result<(), String> {
     let scene = glass_scene();
-    let geometry = escenas::geometry(&scene);
+    let geometry = scene.world();
     let [t, w] = pair(&scene, geometry, (Refraction::Thesis, Refraction::Workbook));
     save(dir, "refraccion", &side_by_side(&[t, w]))?;
     save(dir, "refraccion-angulos", &angle_chart())
@@ -233,7 +233,7 @@ fn horizon_figure(dir: &Path) -> Result<(), String> {
                 light ambient 0 0 0 0.2 0.2 0.2\nlight point 0 0 1e12 1 1 1\n";
     let scene = small(text);
     let thesis = ThesisIntersections {
-        scene: escenas::geometry(&scene),
+        scene: scene.world(),
         version: SphereVersion::Anexo,
     };
     save(
@@ -248,7 +248,7 @@ fn horizon_figure(dir: &Path) -> Result<(), String> {
 
 fn nan_figure(dir: &Path) -> Result<(), String> {
     let scene = small(FIGURA_3_5_6);
-    let geometry = escenas::geometry(&scene);
+    let geometry = scene.world();
     let thesis = ThesisIntersections {
         scene: geometry,
         version: SphereVersion::Pseudocode,
