@@ -10,7 +10,9 @@ pub use practica2_color::*;
 /// material usa y cuál es su normal en un punto de su superficie.
 ///
 /// La Práctica V añade la intersección con otro rasgo (`Intersect`), sin tocar
-/// este; el capítulo 4 añade primitivas nuevas (triángulos) implementando ambos.
+/// este; el capítulo 4 añade primitivas nuevas (triángulos) en su propio
+/// crate implementando ambos, y las junta con las de la escena en un `World`
+/// (Práctica V).
 pub trait Object3D {
     /// Índice del material en la lista de materiales de la escena.
     fn material(&self) -> usize;
@@ -141,6 +143,8 @@ impl Object3D for Plane {
 ///
 /// Es un `enum` y no un `Box<dyn Object3D>`: el trazador pregunta a cada
 /// objeto por cada rayo, y un `match` cuesta menos que una llamada dinámica.
+/// Guarda sólo las primitivas de la tesis; las del capítulo 4 no se añaden
+/// aquí (ver `World` en la Práctica V).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Object {
     /// Una esfera.

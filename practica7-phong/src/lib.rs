@@ -82,32 +82,28 @@ pub fn phong<W: World + ?Sized>(
 }
 // ANCHOR_END: phong
 
-/// El trazador de la Práctica VII, Phong sin recursión:
-/// `PhongShading::new(&scene).render()` (la VII no añade palabras clave).
+/// El trazador de la Práctica VII, Phong sin recursión, sobre los objetos,
+/// luces y cámara de una [`LitScene`] (la VII no añade palabras clave):
+/// `PhongShading::new(&scene).render()`.
 #[derive(Debug, Clone, Copy)]
-pub struct PhongShading<'a, W = practica4::Scene> {
-    /// Objetos, materiales, luces y cámara.
-    pub lit: LitScene<'a, W>,
-}
+pub struct PhongShading<'a, W = practica4::Scene>(pub LitScene<'a, W>);
 
 impl<'a> PhongShading<'a> {
     /// El trazador de una escena de la Práctica VI.
-    pub fn new(scene: &'a Scene) -> PhongShading<'a> {
-        PhongShading {
-            lit: LitScene::new(scene),
-        }
+    pub fn new(scene: &'a Scene) -> Self {
+        Self(LitScene::new(scene))
     }
 }
 
 impl<W: World> Raytracer for PhongShading<'_, W> {
     fn camera(&self) -> &Camera {
-        self.lit.camera
+        self.0.camera
     }
 
     // ANCHOR: trace
     /// [`phong`] en el punto más cercano, con el material de ese punto.
     fn trace(&self, ray: &mut Ray, _depth: u32) -> Color {
-        let LitScene { world, lights, .. } = self.lit;
+        let LitScene { world, lights, .. } = self.0;
         match world.closest_hit(ray) {
             Some(hit) => phong(world, lights, &hit, ray.direction, &world.material_at(&hit)),
             None => Color::BLACK,

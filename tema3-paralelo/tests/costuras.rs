@@ -14,14 +14,14 @@ use tema3_paralelo::{
 };
 
 const SCENE: &str = "\
+material 1 1 1  1 0 1  0.5 0 1     # el plano blanco, medio espejo
+material 1 0 0  1 0 1  0 0 1       # el disco rojo
+plane 0  0 0 1  0
 image_size 24 24
-field_of_view 40
 camera_position 0 0 10
 camera_look 0 0 0
 camera_up 0 1 0
-material 1 1 1  1 0 1  0.5 0 1
-material 1 0 0  1 0 1  0 0 1
-plane 0  0 0 1  0
+field_of_view 40
 light ambient 0 0 0  0.1 0.1 0.1
 light point 0 0 20  1 1 1
 oversampling 2
@@ -161,9 +161,7 @@ fn lit<'a>(scene: &'a Scene, world: &'a WithDiscs<'a>) -> LitScene<'a, WithDiscs
 
 /// Phong sin recursión (Práctica VII) sobre `world`.
 fn phong<'a>(scene: &'a Scene, world: &'a WithDiscs<'a>) -> PhongShading<'a, WithDiscs<'a>> {
-    PhongShading {
-        lit: lit(scene, world),
-    }
+    PhongShading(lit(scene, world))
 }
 
 /// El trazador completo del cuaderno (Whitted con sobremuestreo) sobre `world`.
