@@ -40,7 +40,12 @@ impl fmt::Display for ImageError {
                 p.display()
             ),
             ImageError::Io(p, e) => {
-                write!(f, "{}: no se pudo escribir la imagen: {e}", p.display())
+                write!(
+                    f,
+                    "{}: no se pudo escribir la imagen: {}",
+                    p.display(),
+                    describe_io_error(e)
+                )
             }
             ImageError::Png(p, e) => write!(f, "{}: no se pudo codificar el PNG: {e}", p.display()),
         }
@@ -48,6 +53,29 @@ impl fmt::Display for ImageError {
 }
 
 impl std::error::Error for ImageError {}
+
+/// Un error del sistema de archivos, dicho en español, con el texto del
+/// sistema operativo después, entre paréntesis (que es lo que se busca en
+/// internet): «no existe el archivo o la carpeta (No such file or directory
+/// (os error 2))».
+pub fn describe_io_error(e: &io::Error) -> String {
+    use io::ErrorKind as K;
+    let what = match e.kind() {
+        K::NotFound => "no existe el archivo o la carpeta",
+        K::PermissionDenied => "no hay permiso",
+        K::AlreadyExists => "ya existe",
+        K::ReadOnlyFilesystem => "el disco o la carpeta es de sólo lectura",
+        K::StorageFull => "el disco está lleno",
+        K::FileTooLarge => "el archivo es demasiado grande para el sistema de archivos",
+        K::IsADirectory => "es una carpeta, no un archivo",
+        K::NotADirectory => "una parte de la ruta no es una carpeta",
+        K::InvalidData | K::UnexpectedEof => "el contenido no es válido o está incompleto",
+        K::OutOfMemory => "no alcanzó la memoria",
+        K::Interrupted => "la operación se interrumpió",
+        _ => "falló el sistema de archivos",
+    };
+    format!("{what} ({e})")
+}
 
 /// Longitud máxima de una línea de un PPM de texto (P3), según la especificación.
 pub const PPM_LINE_MAX: usize = 70;

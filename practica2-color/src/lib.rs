@@ -6,7 +6,7 @@ mod image;
 mod material;
 
 pub use color::Color;
-pub use image::{Image, ImageError};
+pub use image::{Image, ImageError, describe_io_error};
 pub use material::Material;
 
 /// La práctica anterior, para quien quiera nombrarla: `practica2_color::practica1::Vector3`.

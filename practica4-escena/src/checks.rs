@@ -77,6 +77,17 @@ pub(crate) fn material(
     m: Material,
     warnings: &mut Vec<Warning>,
 ) -> Result<Material, SceneError> {
+    if m.shininess < 0.0 {
+        // (R·V)^shininess con exponente negativo crece sin límite cuando R·V
+        // tiende a 0: no describe ningún brillo.
+        return Err(line.error_at(
+            5,
+            format!(
+                "shininess = {} es negativo; el exponente del brillo va de 0 en adelante (1 es un brillo ancho, 50 uno pequeño)",
+                m.shininess
+            ),
+        ));
+    }
     if !(0.0..=1.0).contains(&m.reflect) {
         let effect = if m.reflect < 0.0 {
             "un reflejo negativo resta luz a la superficie"

@@ -11,7 +11,7 @@ pub use camera::{Camera, CameraError};
 pub use checks::{MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE};
 pub use error::{Location, SceneError, Warning};
 pub use extension::SceneExtension;
-pub use parser::{Line, Loaded, SceneKeywords, Token, load_scene, parse_scene};
+pub use parser::{Line, Loaded, SceneKeywords, Token, load_scene, parse_scene, quote};
 pub use scene::Scene;
 
 /// La práctica anterior: `practica4_escena::practica3::Sphere`.

@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use practica3_primitivas::{Color, Vector3};
+use practica3_primitivas::{Color, Vector3, describe_io_error};
 
 use crate::{Location, SceneError, Warning};
 
@@ -182,8 +182,8 @@ impl<'a> Line<'a> {
         Err(self.error_at(
             at,
             format!(
-                "«{}» lleva {n} {} y se {} {found}; la forma es: {syntax}",
-                self.keyword,
+                "{} lleva {n} {} y se {} {found}; la forma es: {syntax}",
+                quote(self.keyword),
                 if n == 1 { "valor" } else { "valores" },
                 if found == 1 {
                     "encontró"
@@ -201,20 +201,21 @@ impl<'a> Line<'a> {
             return Err(self.error_at(i, "falta un número"));
         };
         let text = token.text;
+        let shown = quote(text);
         match text.parse::<f64>() {
             Ok(v) if v.is_finite() => Ok(v),
             Ok(_) if text.bytes().any(|b| b.is_ascii_digit()) => Err(self.error_at(
                 i,
-                format!("el número «{text}» es demasiado grande (el máximo de un f64 es ~1.8e308)"),
+                format!("el número {shown} es demasiado grande (el máximo de un f64 es ~1.8e308)"),
             )),
             Ok(_) => Err(self.error_at(
                 i,
-                format!("se esperaba un número finito, se encontró «{text}»"),
+                format!("se esperaba un número finito, se encontró {shown}"),
             )),
             Err(_) => Err(self.error_at(
                 i,
                 format!(
-                    "se esperaba un número, se encontró «{text}»{}",
+                    "se esperaba un número, se encontró {shown}{}",
                     number_hint(text)
                 ),
             )),
@@ -247,23 +248,24 @@ impl<'a> Line<'a> {
             return Err(self.error_at(i, format!("falta {what}")));
         };
         let text = token.text;
+        let shown = quote(text);
         text.parse::<u64>().map_err(|_| {
             let digits = text.strip_prefix('+').unwrap_or(text);
             let message = if !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit()) {
-                format!("el valor «{text}» es demasiado grande para {what}")
+                format!("el valor {shown} es demasiado grande para {what}")
             } else {
                 match text.parse::<f64>() {
                     Ok(v) if !v.is_finite() => {
-                        format!("{what} debe ser un número entero, se encontró «{text}»")
+                        format!("{what} debe ser un número entero, se encontró {shown}")
                     }
                     Ok(_) if text.starts_with('-') => format!(
-                        "{what} no puede ser un número negativo, se encontró «{text}»"
+                        "{what} no puede ser un número negativo, se encontró {shown}"
                     ),
                     Ok(_) => format!(
-                        "{what} debe ser un número entero, sin punto decimal ni exponente; se encontró «{text}»"
+                        "{what} debe ser un número entero, sin punto decimal ni exponente; se encontró {shown}"
                     ),
                     Err(_) => format!(
-                        "{what} debe ser un número entero, se encontró «{text}»{}",
+                        "{what} debe ser un número entero, se encontró {shown}{}",
                         number_hint(text)
                     ),
                 }
@@ -273,11 +275,35 @@ impl<'a> Line<'a> {
     }
 }
 
+/// Lo más largo que se cita completo de un texto del archivo, en bytes.
+const MAX_QUOTED: usize = 64;
+
+/// Un texto del archivo tal como se cita en un mensaje: entre comillas
+/// («sphera»). Un texto de más de 64 bytes se recorta a sus primeros 40
+/// caracteres y se dice cuánto medía, para que un valor enorme (un archivo
+/// dañado, sin saltos de línea) no haga enorme el mensaje.
+pub fn quote(text: &str) -> impl std::fmt::Display + '_ {
+    struct Quoted<'a>(&'a str);
+    impl std::fmt::Display for Quoted<'_> {
+        fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            let text = self.0;
+            if text.len() <= MAX_QUOTED {
+                return write!(f, "«{text}»");
+            }
+            let head: String = text.chars().take(40).collect();
+            write!(f, "«{head}…» ({} caracteres)", text.chars().count())
+        }
+    }
+    Quoted(text)
+}
+
 /// Una pista para un valor que no se pudo leer como número: los errores de
 /// quien escribe a mano o copia del PDF de la tesis.
 fn number_hint(text: &str) -> String {
     let parses = |t: &str| t.parse::<f64>().is_ok();
-    if let Some(rest) = text.strip_suffix(',').filter(|r| parses(r)) {
+    if text.len() > MAX_QUOTED {
+        String::new()
+    } else if let Some(rest) = text.strip_suffix(',').filter(|r| parses(r)) {
         format!(" (sobra la coma: los valores se separan sólo con espacios, «{rest}»)")
     } else if text.contains(',') && parses(&text.replace(',', ".")) {
         format!(
@@ -344,8 +370,8 @@ pub fn parse_scene<S: SceneKeywords>(text: &str, file: &str) -> Result<Loaded<S>
         };
         if let Some(&(_, canonical)) = VARIANTS.iter().find(|(v, _)| *v == line.keyword) {
             warnings.push(line.warning(format!(
-                "«{}» es una variante que aparece en la tesis; se lee como «{canonical}», que es la forma canónica",
-                line.keyword
+                "{} es una variante que aparece en la tesis; se lee como «{canonical}», que es la forma canónica",
+                quote(line.keyword)
             )));
             line.keyword = canonical;
         }
@@ -376,7 +402,7 @@ pub fn load_scene<S: SceneKeywords>(path: &Path) -> Result<Loaded<S>, SceneError
             std::io::ErrorKind::PermissionDenied => {
                 "no hay permiso para leer el archivo".to_string()
             }
-            _ => format!("no se pudo leer el archivo ({e})"),
+            _ => format!("no se pudo leer el archivo: {}", describe_io_error(&e)),
         };
         SceneError::in_file(&name, why)
     })?;
@@ -403,13 +429,17 @@ fn unknown_keyword<S: SceneKeywords>(line: &Line<'_>) -> SceneError {
     let word = line.keyword;
     if let Some((_, owner)) = LATER.iter().find(|(k, _)| *k == word) {
         return line.error(format!(
-            "«{word}» es una palabra clave {owner}; la escena de esta práctica todavía no la interpreta"
+            "{} es una palabra clave {owner}; la escena de esta práctica todavía no la interpreta",
+            quote(word)
         ));
     }
     let mut known = Vec::new();
     S::keywords(&mut known);
+    // Una palabra enorme no se parece a ninguna (y compararla tardaría).
+    let comparable = word.len() <= MAX_QUOTED;
     let suggestion = known
         .iter()
+        .filter(|_| comparable)
         .chain(VARIANTS.iter().map(|(v, _)| v))
         .chain(LATER.iter().map(|(k, _)| k))
         .map(|k| (edit_distance(&word.to_lowercase(), &k.to_lowercase()), *k))
@@ -427,7 +457,8 @@ fn unknown_keyword<S: SceneKeywords>(line: &Line<'_>) -> SceneError {
         None => String::new(),
     };
     line.error(format!(
-        "palabra clave desconocida «{word}»{hint}; las que se conocen son: {}",
+        "palabra clave desconocida {}{hint}; las que se conocen son: {}",
+        quote(word),
         known.join(", ")
     ))
 }

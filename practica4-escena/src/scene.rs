@@ -41,6 +41,8 @@ pub struct Scene {
     pub camera: Camera,
     /// Dónde se declaró el material de cada objeto, para los errores.
     material_refs: Vec<Location>,
+    /// Dónde se declaró cada material.
+    material_lines: Vec<Location>,
     /// Línea de cada palabra clave única ya vista (para avisar si se repite).
     seen: Vec<(&'static str, Location)>,
 }
@@ -127,6 +129,13 @@ impl Scene {
     /// posteriores la dan igual (`scene.world()`), porque se leen como esta.
     pub fn world(&self) -> &Scene {
         self
+    }
+
+    /// Dónde se declaró el material `index` (la línea `material`), para los
+    /// errores de las prácticas posteriores; `None` si no se leyó de un
+    /// archivo.
+    pub fn material_location(&self, index: usize) -> Option<&Location> {
+        self.material_lines.get(index)
     }
 
     /// Registra una palabra clave que sólo debe aparecer una vez; avisa si se repite.
@@ -218,6 +227,7 @@ impl Default for Scene {
             camera: Camera::new(cam_pos, cam_look, Vector3::Z, fov, width, height)
                 .expect("la cámara provisional es válida"),
             material_refs: Vec::new(),
+            material_lines: Vec::new(),
             seen: Vec::new(),
         }
     }
@@ -245,12 +255,15 @@ impl SceneKeywords for Scene {
         line: &Line<'_>,
         warnings: &mut Vec<Warning>,
     ) -> Result<bool, SceneError> {
-        let objects = self.objects.len();
+        let (objects, materials) = (self.objects.len(), self.materials.len());
         if !self.parse_keyword(line, warnings)? {
             return Ok(false);
         }
         if self.objects.len() > objects {
             self.material_refs.push(line.location_of(0));
+        }
+        if self.materials.len() > materials {
+            self.material_lines.push(line.location());
         }
         if let Some(key) = SINGLE.iter().find(|k| **k == line.keyword()) {
             self.once(line, key, warnings);

@@ -1,4 +1,6 @@
-use proyecto1::{Color, Line, SceneError, SceneExtension, Vector3, Warning, practica4};
+use proyecto1::{
+    Color, Line, Location, SceneError, SceneExtension, Vector3, Warning, practica4, quote,
+};
 
 /// El tipo de una luz.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -76,8 +78,8 @@ fn parse_light(line: &Line<'_>, warnings: &mut Vec<Warning>) -> Result<Light, Sc
         return Err(line.error_at(
             at,
             format!(
-                "tipo de luz desconocido «{}»; se esperaba «ambient» o «point»",
-                args[at].text
+                "tipo de luz desconocido {}; se esperaba «ambient» o «point»",
+                quote(args[at].text)
             ),
         ));
     };
@@ -97,10 +99,10 @@ fn parse_light(line: &Line<'_>, warnings: &mut Vec<Warning>) -> Result<Light, Sc
 }
 // ANCHOR_END: parse_light
 
-// ANCHOR: light_keyword
 impl SceneExtension for Scene {
     const KEYWORDS: &'static [&'static str] = &["light"];
 
+    // ANCHOR: light_keyword
     fn parse_line(
         &mut self,
         line: &Line<'_>,
@@ -112,5 +114,20 @@ impl SceneExtension for Scene {
         self.lights.push(parse_light(line, warnings)?);
         Ok(true)
     }
+    // ANCHOR_END: light_keyword
+
+    /// Sin luces, todo trazador con luces pinta la imagen negra: se avisa.
+    fn finish(&mut self, file: &str, warnings: &mut Vec<Warning>) -> Result<(), SceneError> {
+        if self.lights.is_empty() {
+            warnings.push(Warning {
+                location: Location {
+                    file: file.to_string(),
+                    line: 0,
+                    column: 0,
+                },
+                message: "la escena no tiene luces (ninguna línea «light TIPO X Y Z R G B»): con luces y sombras, la imagen saldrá negra".to_string(),
+            });
+        }
+        Ok(())
+    }
 }
-// ANCHOR_END: light_keyword

@@ -111,3 +111,63 @@ fn material_term(m: &Material, lights: &[Light]) -> Option<([f64; 3], f64)> {
         .all(|v| v.is_finite())
         .then_some((local.map(|v| v * SAFETY), gain))
 }
+
+/// Una cota del valor absoluto de cualquier canal del color que traiga un
+/// rayo, sin suponer nada de los valores de la escena: `Ok(cota)` si es
+/// finita, o `Err(m)` con el material `m` en el que la cota se vuelve
+/// infinita.
+///
+/// Sigue el mismo orden de las operaciones que [`phong`](crate::phong) y
+/// el `trace` de Whitted, con valores absolutos y `N·L ≤ 1`,
+/// `(R·V)^shininess ≤ 1` (la Práctica IV rechaza `shininess < 0`) y la
+/// sombra acotada por el producto de `max(1, |transmit|)` de todos los
+/// objetos (`transmits`). Si la cota es finita, ningún canal calculado llega
+/// a ±∞, y por tanto tampoco a NaN (que sólo sale de ∞ − ∞ o 0·∞: los
+/// valores leídos son finitos).
+pub fn magnitude_bound(
+    materials: &[Material],
+    lights: &[Light],
+    transmits: impl Iterator<Item = f64>,
+    depth: u32,
+) -> Result<f64, usize> {
+    let shadow = transmits.fold(1.0, |s: f64, t| s * t.abs().max(1.0));
+    let terms: Vec<([f64; 3], f64)> = materials
+        .iter()
+        .map(|m| {
+            let mc = [m.color.r, m.color.g, m.color.b].map(f64::abs);
+            let mut local = [0.0; 3];
+            for light in lights {
+                let lc = [light.color.r, light.color.g, light.color.b].map(f64::abs);
+                for c in 0..3 {
+                    local[c] += match light.kind {
+                        LightType::Ambient => lc[c] * mc[c],
+                        LightType::Point => {
+                            lc[c] * mc[c] * (m.diffuse.abs() * shadow)
+                                + lc[c] * (m.specular.abs() * shadow)
+                        }
+                    };
+                }
+            }
+            (local, m.reflect.abs() + m.transmit.abs())
+        })
+        .collect();
+    let mut bound = [0.0f64; 3];
+    for step in 0..=depth {
+        let mut next = [0.0f64; 3];
+        for (i, (local, gain)) in terms.iter().enumerate() {
+            for c in 0..3 {
+                let value = if step == 0 {
+                    local[c]
+                } else {
+                    local[c] + bound[c] * gain
+                };
+                if !value.is_finite() {
+                    return Err(i);
+                }
+                next[c] = next[c].max(value);
+            }
+        }
+        bound = next;
+    }
+    Ok(bound.into_iter().fold(0.0, f64::max))
+}

@@ -4,7 +4,7 @@ mod cutoff;
 mod optics;
 mod scene;
 
-pub use cutoff::{HALF_LEVEL, RadianceBound};
+pub use cutoff::{HALF_LEVEL, RadianceBound, magnitude_bound};
 pub use optics::{reflect, refract};
 pub use scene::{DEFAULT_DEPTH, MAX_DEPTH, Scene};
 

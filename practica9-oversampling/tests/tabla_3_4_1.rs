@@ -482,6 +482,14 @@ fn muchos_rayos_dan_un_aviso() {
     let loaded =
         parse_scene::<Scene>(&with("image_size 8192 8192\noversampling 8"), "t.txt").unwrap();
     let text: Vec<String> = loaded.warnings.iter().map(ToString::to_string).collect();
+    // (la escena de `with` no tiene luces: el primer aviso lo dice)
+    assert!(text[0].contains("no tiene luces"), "{text:?}");
+    let loaded = parse_scene::<Scene>(
+        &with("image_size 8192 8192\noversampling 8\nlight ambient 0 0 0 1 1 1"),
+        "t.txt",
+    )
+    .unwrap();
+    let text: Vec<String> = loaded.warnings.iter().map(ToString::to_string).collect();
     insta::assert_snapshot!("muchos_rayos", text.join("\n"));
     assert!(text[0].contains("4294967296"));
     // La escena de referencia (640 × 640 × 2 × 2) no avisa, ni la del

@@ -9,7 +9,7 @@ use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use practica5_trazado::{Image, SceneKeywords, load_scene};
+use practica5_trazado::{Image, SceneKeywords, describe_io_error, load_scene};
 
 /// Lo que pidió quien ejecuta el programa.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -168,12 +168,50 @@ pub fn check_output_format(output: &Path) -> Result<(), String> {
     }
 }
 
+/// Comprueba, antes de renderizar, que la imagen se podrá escribir en
+/// `output`: que su carpeta existe y que ahí se puede crear un archivo (el
+/// temporal que se renombra al final; ver `Image::save`). Así un render
+/// largo no termina en «no se pudo escribir».
+pub fn check_output_writable(output: &Path) -> Result<(), String> {
+    let dir = match output.parent() {
+        Some(dir) if !dir.as_os_str().is_empty() => dir,
+        _ => Path::new("."),
+    };
+    if !dir.is_dir() {
+        return Err(format!(
+            "{}: no existe la carpeta «{}» en la que se guardaría la imagen; créala o elige otra SALIDA con -o",
+            output.display(),
+            dir.display()
+        ));
+    }
+    if output.is_dir() {
+        return Err(format!(
+            "{}: es una carpeta; la SALIDA es el nombre de la imagen (por ejemplo {}/imagen.png)",
+            output.display(),
+            output.display()
+        ));
+    }
+    let mut probe = output.as_os_str().to_owned();
+    probe.push(format!(".{}.prueba", std::process::id()));
+    let probe = PathBuf::from(probe);
+    std::fs::File::create(&probe).map_err(|e| {
+        format!(
+            "{}: no se puede escribir la imagen ahí: {}",
+            output.display(),
+            describe_io_error(&e)
+        )
+    })?;
+    let _ = std::fs::remove_file(&probe);
+    Ok(())
+}
+
 /// Lee la escena, escribe sus avisos en stderr, la renderiza con `render` y
 /// guarda la imagen. Devuelve la imagen o el mensaje de error.
 pub fn render_file<S>(options: &Options, render: impl FnOnce(&S) -> Image) -> Result<Image, String>
 where
     S: SceneKeywords,
 {
+    check_output_writable(&options.output)?;
     let scene = load_file::<S>(&options.scene)?;
     let image = render(&scene);
     image.save(&options.output).map_err(|e| e.to_string())?;

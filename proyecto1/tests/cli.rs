@@ -121,7 +121,7 @@ fn si_no_se_puede_guardar_sale_con_1() {
     let out = run(&dir, &["escena.txt", "-o", "no/existe/x.png"]);
     assert_eq!(out.status.code(), Some(1));
     assert!(
-        stderr(&out).contains("no se pudo escribir la imagen"),
+        stderr(&out).contains("no existe la carpeta «no/existe»"),
         "{}",
         stderr(&out)
     );

@@ -1,10 +1,15 @@
 #![doc = include_str!("../README.md")]
 
+mod budget;
 mod parallel;
 mod progress;
 mod threads;
 mod tiles;
 
+pub use budget::{
+    BYTES_PER_PIXEL, BYTES_PER_SCENE_BYTE, DEFAULT_MEMORY_MIB, REFUSE_SECONDS, WARN_SECONDS,
+    WorkEstimate, check_memory, estimate_work,
+};
 pub use parallel::{Engine, Parallel, Progress, RowJob, for_each_row_rayon, for_each_row_scoped};
 pub use progress::StderrProgress;
 pub use threads::{MAX_THREADS, Scene, check_threads, default_threads, parse_threads};

@@ -7,15 +7,16 @@ use std::process::ExitCode;
 
 use tema3_paralelo::cli::{self, ExtraUsage, Options};
 use tema3_paralelo::{
-    Parallel, Raytracer, Scene, Tile, TileInfo, check_tile_output, load_tile, merge_tiles,
-    parse_threads, save_tile, scene_fingerprint,
+    DEFAULT_MEMORY_MIB, Parallel, Raytracer, Scene, Tile, TileInfo, check_memory,
+    check_tile_output, estimate_work, load_tile, merge_tiles, parse_threads, save_tile,
+    scene_fingerprint,
 };
 
 const PROGRAM: &str = "raytracer";
 const ABOUT: &str =
     "El raytracer del cuaderno: el de Whitted del Proyecto II, en paralelo (tema 4.3).";
 const EXTRA: ExtraUsage<'static> = ExtraUsage {
-    synopsis: " [--threads N] [--tile I/N]",
+    synopsis: " [--threads N] [--tile I/N] [--memoria MiB] [--sin-limite]",
     forms: "raytracer --unir SALIDA TROZO...\n",
     options: "  \
 --threads N          cuántos hilos renderizan (1 a 1024); gana sobre la línea\n                       \
@@ -23,15 +24,31 @@ const EXTRA: ExtraUsage<'static> = ExtraUsage {
 --tile I/N           renderiza sólo el trozo I de N (franjas horizontales de\n                       \
 filas, de arriba abajo) en un PNG propio. Sin -o, el trozo va a\n                       \
 ESCENA con extensión .trozo-I-de-N.png\n  \
+--memoria MiB         la memoria que puede usar el render (por omisión 1024 MiB);\n                       \
+se revisa antes de reservarla\n  \
+--sin-limite         renderiza aunque la prueba piloto estime más de un día\n  \
 --unir SALIDA TROZO...\n                       \
 junta en SALIDA los trozos de una imagen, en cualquier orden\n",
 };
 
 /// Lo que este programa añade a las opciones comunes.
-#[derive(Debug, Default)]
+#[derive(Debug)]
 struct Flags {
     threads: Option<usize>,
     tile: Option<Tile>,
+    memory_mib: u64,
+    unlimited: bool,
+}
+
+impl Default for Flags {
+    fn default() -> Flags {
+        Flags {
+            threads: None,
+            tile: None,
+            memory_mib: DEFAULT_MEMORY_MIB,
+            unlimited: false,
+        }
+    }
 }
 
 impl Flags {
@@ -48,6 +65,13 @@ impl Flags {
         match flag {
             "--threads" => self.threads = Some(parse_threads(&value("el número de hilos")?)?),
             "--tile" => self.tile = Some(value("el trozo I/N")?.parse()?),
+            "--memoria" => {
+                let text = value("los MiB")?;
+                self.memory_mib = text.parse::<u64>().ok().filter(|m| *m > 0).ok_or_else(|| {
+                    format!("--memoria lleva un número entero de MiB, se encontró «{text}»")
+                })?;
+            }
+            "--sin-limite" => self.unlimited = true,
             "--unir" => {
                 return Err(format!(
                     "--unir va primero, sin ESCENA: {PROGRAM} --unir SALIDA TROZO..."
@@ -86,19 +110,37 @@ fn main() -> ExitCode {
     cli::finish(PROGRAM, &options.output, result)
 }
 
-/// Lee la escena, la renderiza en paralelo (toda o un trozo) y la guarda.
+/// Lee la escena, revisa que el render cabe en memoria y en tiempo, lo hace
+/// en paralelo (toda la imagen o un trozo) y lo guarda.
+///
+/// Todo lo que puede fallar se revisa antes de renderizar: que la salida se
+/// puede escribir, que la escena y la imagen caben en `--memoria` y que la
+/// prueba piloto no estima más de un día.
 fn render(options: &Options, flags: &Flags) -> Result<(), String> {
+    cli::check_output_writable(&options.output)?;
+    let scene_bytes = std::fs::metadata(&options.scene).map_or(0, |m| m.len());
+    check_memory(scene_bytes, 0, flags.memory_mib)
+        .map_err(|why| format!("{}: {why}", options.scene.display()))?;
     let scene: Scene = cli::load_file(&options.scene)?;
     let mut raytracer = Parallel::new(&scene);
     raytracer.threads = scene.resolve(flags.threads);
     let camera = raytracer.camera();
+    let rows = match flags.tile {
+        Some(tile) => tile.rows(camera.height)?,
+        None => 0..camera.height,
+    };
+    let pixels = camera.width as u64 * rows.len() as u64;
+    check_memory(scene_bytes, pixels, flags.memory_mib)?;
+    let work = estimate_work(&scene, rows.clone());
+    if let Some(warning) = work.verdict(raytracer.threads, flags.unlimited)? {
+        eprintln!("{}: aviso: {warning}", options.scene.display());
+    }
     match flags.tile {
         None => raytracer
             .render()
             .save(&options.output)
             .map_err(|e| e.to_string()),
         Some(tile) => {
-            let rows = tile.rows(camera.height)?;
             let info = TileInfo {
                 tile,
                 width: camera.width,

@@ -8,7 +8,7 @@ use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::str::FromStr;
 
-use proyecto2::{Color, Image};
+use proyecto2::{Color, Image, describe_io_error};
 
 /// La palabra clave del fragmento de texto (tEXt) que cada trozo PNG lleva
 /// dentro: qué trozo es, de qué imagen y de qué escena.
@@ -114,16 +114,42 @@ impl TileInfo {
     }
 }
 
-/// Una huella (FNV-1a de 64 bits) de lo que determina la imagen: la escena
-/// del Proyecto II ya leída. No depende de comentarios, del orden en que se
-/// escribieron los valores por omisión ni de `threads`, que no cambia la
-/// imagen; sí de cualquier número de la escena.
+/// Una huella (FNV-1a de 64 bits) de lo que determina la imagen: el tamaño,
+/// la cámara, los materiales, los objetos, las luces, `depth` y
+/// `oversampling` de la escena ya leída, como números.
+///
+/// No entra nada de cómo se escribió el archivo: ni su nombre o su ruta, ni
+/// los comentarios, las líneas en blanco o el orden de las palabras clave
+/// únicas, ni la forma de escribir un número (`1` y `1.0` son el mismo), ni
+/// `threads`, que no cambia la imagen. Así se unen los trozos de una misma
+/// escena copiada a cada nodo de un cluster, y no los de dos escenas que
+/// difieren en un solo número.
 pub fn scene_fingerprint(scene: &proyecto2::Scene) -> u64 {
-    format!("{scene:?}")
-        .bytes()
-        .fold(0xcbf2_9ce4_8422_2325, |hash, byte| {
-            (hash ^ u64::from(byte)).wrapping_mul(0x0000_0100_0000_01b3)
-        })
+    let image = (scene.width, scene.height, scene.fov);
+    let camera = (scene.cam_pos, scene.cam_look, scene.cam_up);
+    let text = format!(
+        "{image:?} {camera:?} {:?} {:?} {:?} {} {}",
+        scene.materials, scene.objects, scene.lights, scene.depth, scene.oversampling
+    );
+    text.bytes().fold(0xcbf2_9ce4_8422_2325, |hash, byte| {
+        (hash ^ u64::from(byte)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+/// Un error al leer un PNG, en español, con el texto del decodificador después.
+fn describe_png_error(e: &png::DecodingError) -> String {
+    match e {
+        png::DecodingError::IoError(e) => {
+            format!("no se pudo leer el trozo: {}", describe_io_error(e))
+        }
+        png::DecodingError::Format(_) => {
+            format!("no es un PNG válido, o está dañado o incompleto ({e})")
+        }
+        png::DecodingError::LimitsExceeded => {
+            format!("el PNG es demasiado grande para leerlo ({e})")
+        }
+        png::DecodingError::Parameter(_) => format!("no se pudo leer el PNG ({e})"),
+    }
 }
 
 /// Revisa el nombre de un trozo: se guardan en PNG, que puede llevar dentro
@@ -166,7 +192,11 @@ pub fn save_tile(image: &Image, info: &TileInfo, path: &Path) -> Result<(), Stri
         .and_then(|()| fs::rename(&temporary, path))
         .map_err(|e| {
             let _ = fs::remove_file(&temporary);
-            format!("{}: no se pudo escribir el trozo: {e}", path.display())
+            format!(
+                "{}: no se pudo escribir el trozo: {}",
+                path.display(),
+                describe_io_error(&e)
+            )
         })
 }
 
@@ -174,10 +204,15 @@ pub fn save_tile(image: &Image, info: &TileInfo, path: &Path) -> Result<(), Stri
 /// píxeles a 8 bits (RGB, fila por fila).
 pub fn load_tile(path: &Path) -> Result<(TileInfo, Vec<u8>), String> {
     let name = path.display();
-    let file = File::open(path).map_err(|e| format!("{name}: no se pudo abrir el trozo: {e}"))?;
+    let file = File::open(path).map_err(|e| {
+        format!(
+            "{name}: no se pudo abrir el trozo: {}",
+            describe_io_error(&e)
+        )
+    })?;
     let mut reader = png::Decoder::new(BufReader::new(file))
         .read_info()
-        .map_err(|e| format!("{name}: no es un PNG válido: {e}"))?;
+        .map_err(|e| format!("{name}: {}", describe_png_error(&e)))?;
     let info = reader
         .info()
         .uncompressed_latin1_text
@@ -204,7 +239,7 @@ pub fn load_tile(path: &Path) -> Result<(TileInfo, Vec<u8>), String> {
     let mut pixels = vec![0; reader.output_buffer_size().unwrap_or(0)];
     reader
         .next_frame(&mut pixels)
-        .map_err(|e| format!("{name}: no se pudo leer el trozo: {e}"))?;
+        .map_err(|e| format!("{name}: {}", describe_png_error(&e)))?;
     pixels.truncate(info.width * rows.len() * 3);
     Ok((info, pixels))
 }

@@ -108,7 +108,7 @@ fn ayuda_y_version() {
     for flag in ["--help", "-h"] {
         let ran = dir.ok(&[flag]);
         for needle in [
-            "Uso: raytracer ESCENA [-o SALIDA] [--threads N] [--tile I/N]\n",
+            "Uso: raytracer ESCENA [-o SALIDA] [--threads N] [--tile I/N] [--memoria MiB] [--sin-limite]\n",
             "     raytracer --unir SALIDA TROZO...\n",
             "-o, --salida SALIDA",
             "--threads N          cuántos hilos",
