@@ -57,19 +57,40 @@ impl SceneExtension for Scene {
     // ANCHOR_END: depth_keyword
 
     /// Rechaza una escena cuyos colores pueden desbordarse (un `reflect` o
-    /// una luz de 1e308): ver [`magnitude_bound`].
+    /// una luz de 1e308): ver [`Scene::check_magnitude`].
     fn finish(&mut self, file: &str, _warnings: &mut Vec<Warning>) -> Result<(), SceneError> {
+        self.check_magnitude(1.0, file)
+    }
+}
+
+impl Scene {
+    /// Un error si el color de `samples` muestras sumadas (las del píxel,
+    /// antes de promediarlas; 1 sin sobremuestreo) puede pasar de 1e308, el
+    /// más grande de un `f64`: con [`magnitude_bound`], señalando el
+    /// material en el que la cota se vuelve infinita.
+    pub fn check_magnitude(&self, samples: f64, file: &str) -> Result<(), SceneError> {
         let transmits = self
             .objects
             .iter()
             .filter_map(|o| self.materials.get(o.material()))
             .map(|m| m.transmit);
-        let Err(culprit) = magnitude_bound(&self.materials, &self.lights, transmits, self.depth)
-        else {
-            return Ok(());
+        let bound = magnitude_bound(&self.materials, &self.lights, transmits, self.depth);
+        let culprit = match bound {
+            Ok(b) if (b * samples).is_finite() => return Ok(()),
+            // Finita, pero no la suma de las muestras: el material más brillante.
+            Ok(_) => (0..self.materials.len())
+                .max_by(|&a, &b| {
+                    let brightness = |i: usize| {
+                        let m = &self.materials[i];
+                        m.color.r.abs().max(m.color.g.abs()).max(m.color.b.abs())
+                    };
+                    brightness(a).total_cmp(&brightness(b))
+                })
+                .unwrap_or(0),
+            Err(m) => m,
         };
         let message = format!(
-            "con estos valores, el color de un rayo puede pasar de 1e308 (infinito en un f64) y la imagen tendría píxeles sin valor: revisa el material {culprit} (color, diffuse, specular, reflect + transmit), el color de las luces y depth {}",
+            "con estos valores, el color de un rayo puede pasar de 1e308 (infinito en un f64) y la imagen tendría píxeles sin valor: revisa el material {culprit} (color, diffuse, specular, reflect + transmit), el color de las luces, depth {} y el sobremuestreo",
             self.depth
         );
         Err(match self.material_location(culprit) {

@@ -22,19 +22,21 @@ pub struct Scene {
 
 practica4::extends_scene!(Scene => practica8::Scene);
 
-// ANCHOR: oversampling_keyword
 impl Default for Scene {
+    // ANCHOR: oversampling_default
     fn default() -> Scene {
         Scene {
             base: practica8::Scene::default(),
             oversampling: 1,
         }
     }
+    // ANCHOR_END: oversampling_default
 }
 
 impl SceneExtension for Scene {
     const KEYWORDS: &'static [&'static str] = &["oversampling"];
 
+    // ANCHOR: oversampling_keyword
     fn parse_line(
         &mut self,
         line: &Line<'_>,
@@ -54,7 +56,10 @@ impl SceneExtension for Scene {
         self.oversampling = n as u32;
         Ok(true)
     }
+    // ANCHOR_END: oversampling_keyword
 
+    /// Avisa si el render tendrá muchos rayos primarios, y rechaza la escena
+    /// si la suma de las muestras de un píxel puede desbordarse.
     fn finish(&mut self, file: &str, warnings: &mut Vec<Warning>) -> Result<(), SceneError> {
         let camera = &self.camera;
         let n = u64::from(self.oversampling);
@@ -72,10 +77,9 @@ impl SceneExtension for Scene {
                 ),
             });
         }
-        Ok(())
+        self.check_magnitude((n * n) as f64, file)
     }
 }
-// ANCHOR_END: oversampling_keyword
 
 /// Cualquier trazador con N×N muestras por píxel: cambia sólo
 /// `render_pixel`; `trace` es el del trazador que envuelve.
