@@ -3,7 +3,7 @@
 # máquina: trozos»), run for real: four tiles of a thesis scene rendered in
 # separate processes, joined with --unir, and compared byte for byte with a
 # single render. Needs target/release/raytracer (cargo build --release -p
-# tema3-paralelo) and installs GNU parallel when it is missing.
+# raytracer) and installs GNU parallel when it is missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if ! command -v parallel >/dev/null 2>&1; then

@@ -2,8 +2,8 @@
 
 use std::panic::{self, AssertUnwindSafe};
 
-use tema3_paralelo::{
-    Parallel, Scene, check_memory, estimate_work, parse_scene, practica4::Scene as Geometry,
+use raytracer::{
+    FinalScene, check_memory, estimate, parse_scene, practica4::Scene as Geometry, tracer, world,
 };
 
 /// Las escenas de la tesis (`escenas/`), tal cual: el punto de partida.
@@ -244,7 +244,7 @@ pub fn check(text: &str) -> Result<Outcome, Finding> {
 }
 
 fn check_inner(text: &str) -> Result<Outcome, Finding> {
-    let mut scene = match parse_scene::<Scene>(text, "fuzz.txt") {
+    let mut scene = match parse_scene::<FinalScene>(text, "fuzz.txt") {
         Ok(loaded) => loaded.scene,
         Err(e) => {
             if e.location.file != "fuzz.txt" || e.message.is_empty() || e.message.len() > 2000 {
@@ -267,13 +267,11 @@ fn check_inner(text: &str) -> Result<Outcome, Finding> {
     if check_memory(text.len() as u64, (w * h) as u64, 1024).is_err() {
         return Ok(Outcome::Refused);
     }
-    let work = estimate_work(&scene, 0..h);
-    if work.verdict(1, false).is_err() {
+    let world = world(&scene);
+    if estimate(&scene, world, 0..h).verdict(1, false).is_err() {
         return Ok(Outcome::Refused);
     }
-    let mut tracer = Parallel::new(&scene);
-    tracer.threads = 1;
-    let image = tracer.render_lines(0..h, &|_, _| {});
+    let image = tracer(&scene, world, 1).render_lines(0..h, &|_, _| {});
     if let Some(c) = image
         .data
         .iter()

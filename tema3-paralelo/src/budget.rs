@@ -8,9 +8,7 @@ use std::cell::Cell;
 use std::ops::Range;
 use std::time::Instant;
 
-use proyecto2::{Hit, LitScene, Material, Ray, Raytracer, Whitted, World, practica4};
-
-use crate::Scene;
+use proyecto2::{Hit, LitScene, Material, Ray, Raytracer, Whitted, World};
 
 /// La memoria que el programa se permite por omisión, en MiB (`--memoria`).
 pub const DEFAULT_MEMORY_MIB: u64 = 1024;
@@ -121,12 +119,12 @@ fn duration(seconds: f64) -> String {
 
 /// El mundo de la escena, contando los rayos; pasado el tope, ya no toca
 /// nada, así que el árbol de rayos se corta ahí.
-struct Counted<'a> {
-    world: &'a practica4::Scene,
+struct Counted<'a, W> {
+    world: &'a W,
     rays: Cell<u64>,
 }
 
-impl Counted<'_> {
+impl<W> Counted<'_, W> {
     fn count(&self) -> bool {
         let n = self.rays.get() + 1;
         self.rays.set(n);
@@ -134,7 +132,7 @@ impl Counted<'_> {
     }
 }
 
-impl World for Counted<'_> {
+impl<W: World> World for Counted<'_, W> {
     fn materials(&self) -> &[Material] {
         self.world.materials()
     }
@@ -158,21 +156,28 @@ impl World for Counted<'_> {
     }
 }
 
-/// Estima el trabajo de renderizar las filas `rows` de `scene` con una
-/// prueba piloto: traza los rayos de 8 × 8 píxeles repartidos por las
-/// filas, a la profundidad de la escena, contando todos los rayos.
+/// Estima el trabajo de renderizar las filas `rows` de la escena `lit` con
+/// `depth` rebotes y `oversampling`² muestras por píxel, con una prueba
+/// piloto: traza los rayos de 8 × 8 píxeles repartidos por las filas, a la
+/// profundidad de la escena, contando todos los rayos. `lit.world` puede
+/// ser cualquier [`World`] (el de la escena, o uno con mallas).
 ///
 /// Si el árbol de rayos es tan grande que la pasada se corta (más de
 /// 200 000 rayos), traza con profundidades 0, 1, 2… mientras quepan y
 /// extrapola: el número de rayos por muestra crece, de un rebote al
 /// siguiente, en la razón de las dos últimas pasadas completas. La prueba
 /// cuesta, como mucho, unas décimas de segundo.
-pub fn estimate_work(scene: &Scene, rows: Range<usize>) -> WorkEstimate {
-    let camera = &scene.camera;
-    let n = u64::from(scene.oversampling);
+pub fn estimate_work<W: World>(
+    lit: LitScene<'_, W>,
+    depth: u32,
+    oversampling: u32,
+    rows: Range<usize>,
+) -> WorkEstimate {
+    let camera = lit.camera;
+    let n = u64::from(oversampling);
     let samples = camera.width as u64 * rows.len() as u64 * n * n;
     let counted = Counted {
-        world: scene.world(),
+        world: lit.world,
         rays: Cell::new(0),
     };
     let pixels: Vec<(usize, usize)> = (0..PILOT_GRID)
@@ -189,7 +194,7 @@ pub fn estimate_work(scene: &Scene, rows: Range<usize>) -> WorkEstimate {
     let mut pass = |depth: u32| {
         let lit = LitScene {
             world: &counted,
-            lights: &scene.lights,
+            lights: lit.lights,
             camera,
         };
         let tracer = Whitted::from_lit(lit, depth);
@@ -202,22 +207,22 @@ pub fn estimate_work(scene: &Scene, rows: Range<usize>) -> WorkEstimate {
         traced += rays.min(PILOT_RAYS);
         (rays <= PILOT_RAYS).then(|| rays as f64 / pixels.len().max(1) as f64)
     };
-    let (rays_per_sample, extrapolated) = match pass(scene.depth) {
+    let (rays_per_sample, extrapolated) = match pass(depth) {
         Some(r) => (r, false),
         None => {
             let mut previous = 1.0;
             let mut last = (0, 1.0);
             let mut ratio = 2.0;
-            for depth in 0..scene.depth {
-                let Some(r) = pass(depth) else { break };
-                if depth > 0 {
+            for d in 0..depth {
+                let Some(r) = pass(d) else { break };
+                if d > 0 {
                     ratio = (r / previous).max(1.0);
                 }
                 previous = r;
-                last = (depth, r);
+                last = (d, r);
             }
-            let (depth, r) = last;
-            (r * ratio.powi((scene.depth - depth) as i32), true)
+            let (d, r) = last;
+            (r * ratio.powi((depth - d) as i32), true)
         }
     };
     let seconds = start.elapsed().as_secs_f64().max(1e-6);

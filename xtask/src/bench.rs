@@ -77,7 +77,7 @@ pub fn rendimiento(args: &[String]) -> Result<(), String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let status = Command::new(&cargo)
         .current_dir(&root)
-        .args(["build", "--release", "--quiet", "-p", "tema3-paralelo"])
+        .args(["build", "--release", "--quiet", "-p", "raytracer"])
         .status()
         .map_err(|e| format!("no se pudo ejecutar cargo: {e}"))?;
     if !status.success() {

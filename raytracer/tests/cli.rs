@@ -6,7 +6,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use tema3_paralelo::{Oversampled, Scene, parse_scene, render_with};
+use raytracer::{Oversampled, Scene, parse_scene, render_with};
 
 /// La Figura 3.5.6 a 37×23: rápida, con todo (luces, reflejos, depth 5,
 /// oversampling 2) y de alto impar, para que los trozos no midan lo mismo.

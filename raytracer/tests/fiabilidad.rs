@@ -9,9 +9,8 @@ mod comun;
 use std::path::Path;
 
 use comun::{files, run, stderr, temp_dir};
-use tema3_paralelo::{
-    Image, Oversampled, Scene, check_memory, estimate_work, parse_scene, render_with,
-    scene_fingerprint,
+use raytracer::{
+    Image, Oversampled, Scene, check_memory, estimate, parse_scene, render_with, scene_fingerprint,
 };
 
 const EXE: &str = env!("CARGO_BIN_EXE_raytracer");
@@ -147,9 +146,10 @@ fn una_escena_que_tardaria_siglos_no_empieza() {
 
 #[test]
 fn el_piloto_ve_crecer_el_arbol_de_rayos_con_depth() {
-    let shallow = estimate_work(&scene(&mirrors(2)), 0..48);
+    let pilot = |s: &Scene, rows| estimate(s, s.world(), rows);
+    let shallow = pilot(&scene(&mirrors(2)), 0..48);
     assert!(!shallow.extrapolated);
-    let deep = estimate_work(&scene(&mirrors(40)), 0..48);
+    let deep = pilot(&scene(&mirrors(40)), 0..48);
     assert!(deep.extrapolated);
     assert!(
         deep.rays_per_sample > 1e6 * shallow.rays_per_sample,
@@ -162,7 +162,7 @@ fn el_piloto_ve_crecer_el_arbol_de_rayos_con_depth() {
     );
     // La escena de la tesis, ni un aviso.
     let thesis = scene(include_str!("../../escenas/proyecto2-figura-3.5.6.txt"));
-    let estimate = estimate_work(&thesis, 0..640);
+    let estimate = pilot(&thesis, 0..640);
     assert!(!estimate.extrapolated);
     assert!(estimate.rays_per_sample < 50.0, "{estimate:?}");
     assert_eq!(estimate.samples, 640 * 640 * 4);

@@ -5,11 +5,10 @@ use std::ffi::OsString;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use tema3_paralelo::cli::{self, ExtraUsage, Options};
-use tema3_paralelo::{
-    DEFAULT_MEMORY_MIB, Parallel, Raytracer, Scene, Tile, TileInfo, check_memory,
-    check_tile_output, estimate_work, load_tile, merge_tiles, parse_threads, save_tile,
-    scene_fingerprint,
+use raytracer::cli::{self, ExtraUsage, Options};
+use raytracer::{
+    DEFAULT_MEMORY_MIB, FinalScene, Raytracer, Tile, TileInfo, check_memory, check_tile_output,
+    estimate, fingerprint, load_tile, merge_tiles, parse_threads, save_tile, tracer, world,
 };
 
 const PROGRAM: &str = "raytracer";
@@ -121,9 +120,9 @@ fn render(options: &Options, flags: &Flags) -> Result<(), String> {
     let scene_bytes = std::fs::metadata(&options.scene).map_or(0, |m| m.len());
     check_memory(scene_bytes, 0, flags.memory_mib)
         .map_err(|why| format!("{}: {why}", options.scene.display()))?;
-    let scene: Scene = cli::load_file(&options.scene)?;
-    let mut raytracer = Parallel::new(&scene);
-    raytracer.threads = scene.resolve(flags.threads);
+    let scene: FinalScene = cli::load_file(&options.scene)?;
+    let world = world(&scene);
+    let raytracer = tracer(&scene, world, scene.resolve(flags.threads));
     let camera = raytracer.camera();
     let rows = match flags.tile {
         Some(tile) => tile.rows(camera.height)?,
@@ -131,7 +130,7 @@ fn render(options: &Options, flags: &Flags) -> Result<(), String> {
     };
     let pixels = camera.width as u64 * rows.len() as u64;
     check_memory(scene_bytes, pixels, flags.memory_mib)?;
-    let work = estimate_work(&scene, rows.clone());
+    let work = estimate(&scene, world, rows.clone());
     if let Some(warning) = work.verdict(raytracer.threads, flags.unlimited)? {
         eprintln!("{}: aviso: {warning}", options.scene.display());
     }
@@ -145,7 +144,7 @@ fn render(options: &Options, flags: &Flags) -> Result<(), String> {
                 tile,
                 width: camera.width,
                 height: camera.height,
-                scene: scene_fingerprint(&scene),
+                scene: fingerprint(&scene),
             };
             save_tile(
                 &raytracer.render_lines_with_bar(rows),
