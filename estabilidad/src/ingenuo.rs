@@ -107,3 +107,51 @@ pub fn closest_thesis_rule(candidates: &[(f64, usize)]) -> Option<(f64, usize)> 
     }
     best
 }
+
+/// Möller–Trumbore como se copia de los libros y de los sitios de tutoriales:
+/// en `f32` (la precisión de las tarjetas gráficas y de muchos programas) y
+/// con un épsilon absoluto en el determinante, `|det| < 1e-6` es «paralelo».
+///
+/// Dos fallas: en una arista compartida, cada triángulo redondea `u + v` a
+/// su manera y los dos pueden rechazar el punto (la malla tiene grietas), y
+/// un triángulo con aristas de 1e-4 tiene `det ≈ 1e-8 < 1e-6`, así que
+/// desaparece. Devuelve `(t, u, v)`.
+pub fn moller_trumbore_f32(
+    v0: Vector3,
+    v1: Vector3,
+    v2: Vector3,
+    origin: Vector3,
+    direction: Vector3,
+) -> Option<(f32, f32, f32)> {
+    let f = |v: Vector3| [v.x as f32, v.y as f32, v.z as f32];
+    let sub = |a: [f32; 3], b: [f32; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    let dot = |a: [f32; 3], b: [f32; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let cross = |a: [f32; 3], b: [f32; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let (a, b, c, o, d) = (f(v0), f(v1), f(v2), f(origin), f(direction));
+    let e1 = sub(b, a);
+    let e2 = sub(c, a);
+    let p = cross(d, e2);
+    let det = dot(e1, p);
+    if det.abs() < 1e-6 {
+        return None;
+    }
+    let inv = 1.0 / det;
+    let s = sub(o, a);
+    let u = dot(s, p) * inv;
+    if !(0.0..=1.0).contains(&u) {
+        return None;
+    }
+    let q = cross(s, e1);
+    let v = dot(d, q) * inv;
+    if v < 0.0 || u + v > 1.0 {
+        return None;
+    }
+    let t = dot(e2, q) * inv;
+    (t > 1e-6).then_some((t, u, v))
+}

@@ -268,10 +268,10 @@ fn check_inner(text: &str) -> Result<Outcome, Finding> {
         return Ok(Outcome::Refused);
     }
     let world = world(&scene);
-    if estimate(&scene, world, 0..h).verdict(1, false).is_err() {
+    if estimate(&scene, &world, 0..h).verdict(1, false).is_err() {
         return Ok(Outcome::Refused);
     }
-    let image = tracer(&scene, world, 1).render_lines(0..h, &|_, _| {});
+    let image = tracer(&scene, &world, 1).render_lines(0..h, &|_, _| {});
     if let Some(c) = image
         .data
         .iter()

@@ -12,7 +12,7 @@ pub use checks::{MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE};
 pub use error::{Location, SceneError, Warning};
 pub use extension::SceneExtension;
 pub use parser::{Line, Loaded, SceneKeywords, Token, load_scene, parse_scene, quote};
-pub use scene::Scene;
+pub use scene::{Scene, missing_material};
 
 /// La práctica anterior: `practica4_escena::practica3::Sphere`.
 pub use practica3_primitivas as practica3;

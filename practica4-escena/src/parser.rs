@@ -49,6 +49,11 @@ const LATER: &[(&str, &str)] = &[
         "threads",
         "del tema 4.3 de la tesis (procesamiento en paralelo)",
     ),
+    (
+        "triangle",
+        "del tema 4.1 de la tesis (mallas de triángulos)",
+    ),
+    ("mesh", "del tema 4.1 de la tesis (mallas de triángulos)"),
 ];
 
 impl<'a> Line<'a> {

@@ -275,14 +275,9 @@ impl SceneKeywords for Scene {
         for (object, at) in self.objects.iter().zip(&self.material_refs) {
             let m = object.material();
             if m >= self.materials.len() {
-                let defined = match self.materials.len() {
-                    0 => "la escena no define ningún material".to_string(),
-                    1 => "sólo existe el material 0".to_string(),
-                    n => format!("los materiales van del 0 al {}", n - 1),
-                };
                 return Err(SceneError::new(
                     at.clone(),
-                    format!("el material {m} no existe: {defined}"),
+                    missing_material(m, self.materials.len()),
                 ));
             }
         }
@@ -308,6 +303,17 @@ impl SceneKeywords for Scene {
         self.camera = camera.map_err(|e| self.camera_error(file, e))?;
         Ok(())
     }
+}
+
+/// El mensaje de un objeto que usa el material `m` en una escena con
+/// `count` materiales (`m ≥ count`).
+pub fn missing_material(m: usize, count: usize) -> String {
+    let defined = match count {
+        0 => "la escena no define ningún material".to_string(),
+        1 => "sólo existe el material 0".to_string(),
+        n => format!("los materiales van del 0 al {}", n - 1),
+    };
+    format!("el material {m} no existe: {defined}")
 }
 
 impl Scene {

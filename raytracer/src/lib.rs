@@ -2,29 +2,29 @@
 
 use std::ops::Range;
 
-/// Todo lo anterior, por su nombre: `raytracer::tema3_paralelo::Tile`.
-pub use tema3_paralelo;
-pub use tema3_paralelo::*;
+/// Todo lo anterior, por su nombre: `raytracer::tema1_mallas::Mesh`.
+pub use tema1_mallas;
+pub use tema1_mallas::*;
 
 /// La escena que lee el programa final: la del último tema del cuaderno.
-pub type FinalScene = tema3_paralelo::Scene;
+pub type FinalScene = tema1_mallas::Scene;
 
-/// El mundo que recorre el programa final para una escena: sus objetos y
-/// materiales, como [`World`].
-pub type FinalWorld = practica4::Scene;
+/// El mundo que recorre el programa final para una escena: esferas, planos,
+/// triángulos y mallas, como [`World`].
+pub type FinalWorld<'a> = MeshWorld<'a>;
 
 /// El mundo de `scene` (ver [`FinalWorld`]).
-pub fn world(scene: &FinalScene) -> &FinalWorld {
-    scene.world()
+pub fn world(scene: &FinalScene) -> FinalWorld<'_> {
+    MeshWorld::new(scene)
 }
 
 /// El trazador completo del programa final sobre `world`: Whitted con
 /// sobremuestreo, en `threads` hilos.
 pub fn tracer<'a>(
     scene: &'a FinalScene,
-    world: &'a FinalWorld,
+    world: &'a FinalWorld<'a>,
     threads: usize,
-) -> Parallel<Oversampled<Whitted<'a, FinalWorld>>> {
+) -> Parallel<Oversampled<Whitted<'a, FinalWorld<'a>>>> {
     let lit = LitScene {
         world,
         lights: &scene.lights,
@@ -42,7 +42,7 @@ pub fn tracer<'a>(
 
 /// La prueba piloto del programa final sobre las filas `rows` (ver
 /// [`estimate_work`]).
-pub fn estimate(scene: &FinalScene, world: &FinalWorld, rows: Range<usize>) -> WorkEstimate {
+pub fn estimate(scene: &FinalScene, world: &FinalWorld<'_>, rows: Range<usize>) -> WorkEstimate {
     let lit = LitScene {
         world,
         lights: &scene.lights,
@@ -51,7 +51,30 @@ pub fn estimate(scene: &FinalScene, world: &FinalWorld, rows: Range<usize>) -> W
     estimate_work(lit, scene.depth, scene.oversampling, rows)
 }
 
-/// La huella de lo que determina la imagen (ver [`scene_fingerprint`]).
+/// La huella de lo que determina la imagen: la de [`scene_fingerprint`],
+/// más los triángulos y los vértices, normales y coordenadas de cada malla
+/// (no el nombre de su archivo).
 pub fn fingerprint(scene: &FinalScene) -> u64 {
-    scene_fingerprint(scene)
+    let mut hash = scene_fingerprint(scene);
+    let mut mix = |value: f64| {
+        hash = (hash ^ value.to_bits()).wrapping_mul(0x0000_0100_0000_01b3);
+    };
+    for t in &scene.triangles {
+        mix(t.material as f64);
+        for v in [t.v0, t.v1, t.v2] {
+            [v.x, v.y, v.z].into_iter().for_each(&mut mix);
+        }
+    }
+    for m in &scene.meshes {
+        mix(m.material as f64);
+        for v in m.positions.iter().chain(&m.normals) {
+            [v.x, v.y, v.z].into_iter().for_each(&mut mix);
+        }
+        m.texcoords.iter().flatten().copied().for_each(&mut mix);
+        m.triangles
+            .iter()
+            .flatten()
+            .for_each(|&i| mix(f64::from(i)));
+    }
+    hash
 }

@@ -122,7 +122,7 @@ fn render(options: &Options, flags: &Flags) -> Result<(), String> {
         .map_err(|why| format!("{}: {why}", options.scene.display()))?;
     let scene: FinalScene = cli::load_file(&options.scene)?;
     let world = world(&scene);
-    let raytracer = tracer(&scene, world, scene.resolve(flags.threads));
+    let raytracer = tracer(&scene, &world, scene.resolve(flags.threads));
     let camera = raytracer.camera();
     let rows = match flags.tile {
         Some(tile) => tile.rows(camera.height)?,
@@ -130,7 +130,7 @@ fn render(options: &Options, flags: &Flags) -> Result<(), String> {
     };
     let pixels = camera.width as u64 * rows.len() as u64;
     check_memory(scene_bytes, pixels, flags.memory_mib)?;
-    let work = estimate(&scene, world, rows.clone());
+    let work = estimate(&scene, &world, rows.clone());
     if let Some(warning) = work.verdict(raytracer.threads, flags.unlimited)? {
         eprintln!("{}: aviso: {warning}", options.scene.display());
     }

@@ -146,7 +146,7 @@ fn una_escena_que_tardaria_siglos_no_empieza() {
 
 #[test]
 fn el_piloto_ve_crecer_el_arbol_de_rayos_con_depth() {
-    let pilot = |s: &Scene, rows| estimate(s, s.world(), rows);
+    let pilot = |s: &Scene, rows| estimate(s, &raytracer::world(s), rows);
     let shallow = pilot(&scene(&mirrors(2)), 0..48);
     assert!(!shallow.extrapolated);
     let deep = pilot(&scene(&mirrors(40)), 0..48);

@@ -1,0 +1,17 @@
+#![doc = include_str!("../README.md")]
+
+mod mesh;
+mod obj;
+mod scene;
+mod triangle;
+mod world;
+
+pub use mesh::{Mesh, bounds, face_normal, vertex_normals};
+pub use obj::{ObjError, Placement, load_obj};
+pub use scene::Scene;
+pub use triangle::{Triangle, TriangleHit, watertight};
+pub use world::MeshWorld;
+
+/// El tema anterior, por su nombre: `tema1_mallas::tema3_paralelo::Parallel`.
+pub use tema3_paralelo;
+pub use tema3_paralelo::*;

@@ -1,0 +1,211 @@
+//! La malla de triángulos en representación cara-vértice (FV, *Face-Vertex*):
+//! una lista de vértices y una lista de triángulos que guardan índices.
+
+use std::fmt;
+
+use tema3_paralelo::{Hit, Ray, Vector3};
+
+use crate::TriangleHit;
+use crate::triangle::watertight;
+
+/// Una malla: los vértices una sola vez y cada triángulo como tres índices
+/// a ellos (la representación de «vértices compartidos» de la tesis,
+/// Figura 4.1.10). Es un solo objeto de la escena, con un material.
+#[derive(Clone, PartialEq)]
+pub struct Mesh {
+    /// Índice de su material.
+    pub material: usize,
+    /// Las posiciones de los vértices.
+    pub positions: Vec<Vector3>,
+    /// Los triángulos: índices a `positions`, en sentido contrario a las
+    /// manecillas del reloj vistos desde fuera.
+    pub triangles: Vec<[u32; 3]>,
+    /// La normal de cada vértice para el sombreado suave (las del OBJ, o el
+    /// «plano promedio» con `smooth`); vacía: sombreado plano.
+    pub normals: Vec<Vector3>,
+    /// Las coordenadas de textura de cada vértice (las `vt` del OBJ); vacía
+    /// si el archivo no las tiene.
+    pub texcoords: Vec<[f64; 2]>,
+    /// La normal de cada cara (cero si el triángulo no tiene área).
+    pub face_normals: Vec<Vector3>,
+    /// La caja que contiene todos los vértices: `(mínimo, máximo)`.
+    pub bounds: (Vector3, Vector3),
+}
+
+impl fmt::Debug for Mesh {
+    /// Una malla tiene miles de vértices: sólo se cuentan.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "Mesh {{ material: {}, vértices: {}, triángulos: {}, normales: {}, uv: {} }}",
+            self.material,
+            self.positions.len(),
+            self.triangles.len(),
+            self.normals.len(),
+            self.texcoords.len()
+        )
+    }
+}
+
+// ANCHOR: vertex_normals
+/// Las normales de los vértices por el «plano promedio» de la tesis: la de
+/// cada vértice es el promedio (normalizado) de las normales de los
+/// triángulos que lo usan. Un vértice que sólo usan triángulos sin área
+/// toma la normal cero (se sombrea con la de la cara).
+pub fn vertex_normals(vertices: usize, triangles: &[[u32; 3]], faces: &[Vector3]) -> Vec<Vector3> {
+    let mut sum = vec![Vector3::ZERO; vertices];
+    for (triangle, face) in triangles.iter().zip(faces) {
+        for &i in triangle {
+            sum[i as usize] = sum[i as usize] + *face;
+        }
+    }
+    sum.into_iter()
+        .map(|n| n.try_normalize().unwrap_or(Vector3::ZERO))
+        .collect()
+}
+// ANCHOR_END: vertex_normals
+
+/// La caja más chica que contiene los puntos: `(mínimo, máximo)` por eje.
+pub fn bounds(points: &[Vector3]) -> (Vector3, Vector3) {
+    let far = f64::INFINITY;
+    let each = |f: fn(f64, f64) -> f64, start: f64| {
+        points
+            .iter()
+            .fold(Vector3::new(start, start, start), |acc, p| {
+                Vector3::new(f(acc.x, p.x), f(acc.y, p.y), f(acc.z, p.z))
+            })
+    };
+    (each(f64::min, far), each(f64::max, -far))
+}
+
+/// La normal de la cara de vértices `a`, `b`, `c`; cero si no tiene área.
+pub fn face_normal(a: Vector3, b: Vector3, c: Vector3) -> Vector3 {
+    (b - a)
+        .cross(c - a)
+        .try_normalize()
+        .unwrap_or(Vector3::ZERO)
+}
+
+impl Mesh {
+    /// La malla de esos vértices y triángulos (los índices ya revisados),
+    /// con normales de cara y caja; `normals` y `texcoords` pueden venir
+    /// vacías.
+    pub fn new(
+        material: usize,
+        positions: Vec<Vector3>,
+        triangles: Vec<[u32; 3]>,
+        normals: Vec<Vector3>,
+        texcoords: Vec<[f64; 2]>,
+    ) -> Mesh {
+        let face_normals = triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| positions[i as usize]);
+                face_normal(a, b, c)
+            })
+            .collect();
+        let bounds = bounds(&positions);
+        Mesh {
+            material,
+            positions,
+            triangles,
+            normals,
+            texcoords,
+            face_normals,
+            bounds,
+        }
+    }
+
+    /// Cambia a sombreado suave con las normales del «plano promedio»
+    /// ([`vertex_normals`]).
+    pub fn smooth(&mut self) {
+        self.normals = vertex_normals(self.positions.len(), &self.triangles, &self.face_normals);
+    }
+
+    /// `true` si el rayo puede tocar la caja de la malla antes de
+    /// `ray.distance` (la prueba de las losas): si no, no hace falta
+    /// probar ningún triángulo.
+    pub fn may_hit(&self, ray: &Ray) -> bool {
+        let (lo, hi) = self.bounds;
+        let (mut near, mut far) = (0.0f64, ray.distance);
+        for (o, d, l, h) in [
+            (ray.origin.x, ray.direction.x, lo.x, hi.x),
+            (ray.origin.y, ray.direction.y, lo.y, hi.y),
+            (ray.origin.z, ray.direction.z, lo.z, hi.z),
+        ] {
+            let inv = 1.0 / d;
+            let (mut a, mut b) = ((l - o) * inv, (h - o) * inv);
+            if a > b {
+                std::mem::swap(&mut a, &mut b);
+            }
+            // NaN (0·∞, un rayo paralelo justo en la cara) no descarta nada.
+            near = if a > near { a } else { near };
+            far = if b < far { b } else { far };
+            if near > far {
+                return false;
+            }
+        }
+        true
+    }
+
+    /// Los vértices del triángulo `i`.
+    pub fn vertices(&self, i: usize) -> [Vector3; 3] {
+        self.triangles[i].map(|v| self.positions[v as usize])
+    }
+
+    // ANCHOR: mesh_closest
+    /// El triángulo más cercano que toca el rayo, sin ninguna estructura:
+    /// se prueban todos (con la prueba estanca), y cada uno sólo acepta lo
+    /// que esté más cerca que el mejor hasta ahora. Devuelve su índice y
+    /// el choque; actualiza `ray.distance`.
+    pub fn closest(&self, ray: &mut Ray) -> Option<(usize, TriangleHit)> {
+        let mut best = None;
+        for i in 0..self.triangles.len() {
+            let [a, b, c] = self.vertices(i);
+            if let Some(hit) = watertight(a, b, c, ray) {
+                ray.distance = hit.t;
+                best = Some((i, hit));
+            }
+        }
+        best
+    }
+    // ANCHOR_END: mesh_closest
+
+    /// `true` si algún triángulo toca el rayo antes de `ray.distance`: para
+    /// las sombras, que no necesitan el más cercano (se detiene en el
+    /// primero).
+    pub fn any_hit(&self, ray: &Ray) -> bool {
+        self.may_hit(ray)
+            && (0..self.triangles.len()).any(|i| {
+                let [a, b, c] = self.vertices(i);
+                watertight(a, b, c, ray).is_some()
+            })
+    }
+
+    /// Lo que la superficie le da al sombreado en el choque `hit` con el
+    /// triángulo `i` (el objeto `object` de la escena): la normal de la cara
+    /// como normal geométrica (de ella salen los rayos secundarios), la
+    /// interpolada como normal de sombreado si la malla es suave, y en `uv`
+    /// las coordenadas de textura interpoladas o, sin ellas, las
+    /// baricéntricas.
+    pub fn hit(&self, ray: &Ray, i: usize, hit: TriangleHit, object: usize) -> Hit {
+        let point = ray.point_at(hit.t);
+        let normal = self.face_normals[i];
+        let weights = [1.0 - hit.u - hit.v, hit.u, hit.v];
+        let [a, b, c] = self.triangles[i].map(|v| v as usize);
+        let mut result = Hit::new(hit.t, point, normal, object, self.material);
+        if !self.normals.is_empty() {
+            let n = self.normals[a] * weights[0]
+                + self.normals[b] * weights[1]
+                + self.normals[c] * weights[2];
+            result.shading_normal = n.try_normalize().unwrap_or(normal);
+        }
+        result.uv = if self.texcoords.is_empty() {
+            [hit.u, hit.v]
+        } else {
+            let (ta, tb, tc) = (self.texcoords[a], self.texcoords[b], self.texcoords[c]);
+            [0, 1].map(|k| ta[k] * weights[0] + tb[k] * weights[1] + tc[k] * weights[2])
+        };
+        result
+    }
+}

@@ -1,0 +1,179 @@
+//! Las palabras clave `triangle` y `mesh`.
+
+use std::path::Path;
+
+use tema3_paralelo::{
+    Line, Location, SceneError, SceneExtension, Warning, extends_scene, missing_material, quote,
+};
+
+use crate::{Mesh, Placement, Triangle, load_obj};
+
+const SYNTAX_TRIANGLE: &str = "triangle MATERIAL X0 Y0 Z0 X1 Y1 Z1 X2 Y2 Z2";
+const SYNTAX_MESH: &str =
+    "mesh MATERIAL ARCHIVO.obj [scale S] [rotate RX RY RZ] [translate TX TY TZ] [smooth]";
+
+/// La escena del tema 4.1: la del tema 4.3 (se lee como ella:
+/// `scene.threads`, `scene.lights`, `scene.camera`…) más los triángulos
+/// sueltos y las mallas.
+#[derive(Debug, Clone, Default)]
+pub struct Scene {
+    /// La escena del tema 4.3.
+    base: tema3_paralelo::Scene,
+    /// Los triángulos de las líneas `triangle`, cada uno un objeto.
+    pub triangles: Vec<Triangle>,
+    /// Las mallas de las líneas `mesh`, cada una un objeto.
+    pub meshes: Vec<Mesh>,
+    /// Dónde se nombró el material de cada triángulo y de cada malla.
+    material_refs: Vec<Location>,
+}
+
+extends_scene!(Scene => tema3_paralelo::Scene);
+
+impl SceneExtension for Scene {
+    const KEYWORDS: &'static [&'static str] = &["triangle", "mesh"];
+
+    fn parse_line(
+        &mut self,
+        line: &Line<'_>,
+        warnings: &mut Vec<Warning>,
+    ) -> Result<bool, SceneError> {
+        let (triangles, meshes) = (self.triangles.len(), self.meshes.len());
+        let ours = self.parse_keyword(line, warnings)?;
+        if self.triangles.len() + self.meshes.len() > triangles + meshes {
+            self.material_refs.push(line.location_of(0));
+        }
+        Ok(ours)
+    }
+
+    /// Cada triángulo y cada malla usa un material que existe.
+    fn finish(&mut self, _file: &str, _warnings: &mut Vec<Warning>) -> Result<(), SceneError> {
+        let used = self
+            .triangles
+            .iter()
+            .map(|t| t.material)
+            .chain(self.meshes.iter().map(|m| m.material));
+        for (m, at) in used.zip(&self.material_refs) {
+            if m >= self.materials.len() {
+                return Err(SceneError::new(
+                    at.clone(),
+                    missing_material(m, self.materials.len()),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Scene {
+    // ANCHOR: parse_keyword
+    /// Lee una línea `triangle` o `mesh` (`Ok(false)` para cualquier otra).
+    ///
+    /// `triangle MAT x0 y0 z0 x1 y1 z1 x2 y2 z2`: los vértices en sentido
+    /// contrario a las manecillas del reloj vistos desde el lado al que
+    /// apunta la normal. Un triángulo sin área no se puede ver: se avisa y
+    /// se omite.
+    fn parse_keyword(
+        &mut self,
+        line: &Line<'_>,
+        warnings: &mut Vec<Warning>,
+    ) -> Result<bool, SceneError> {
+        match line.keyword() {
+            "triangle" => {
+                line.expect_args(10, SYNTAX_TRIANGLE)?;
+                let material = line.integer(0, "el índice de material")? as usize;
+                let (v0, v1, v2) = (line.vector(1)?, line.vector(4)?, line.vector(7)?);
+                match Triangle::new(material, v0, v1, v2) {
+                    Some(triangle) => self.triangles.push(triangle),
+                    None => warnings.push(line.warning(
+                        "el triángulo no tiene área (dos vértices iguales o los tres en línea): no se puede ver y se omite",
+                    )),
+                }
+            }
+            "mesh" => {
+                let (material, file, placement, smooth) = mesh_line(line)?;
+                let mesh = load_obj(&file, material, &placement, smooth)
+                    .map_err(|why| line.error_at(1, why))?;
+                self.meshes.push(mesh);
+            }
+            _ => return Ok(false),
+        }
+        Ok(true)
+    }
+    // ANCHOR_END: parse_keyword
+}
+
+/// Los valores de una línea `mesh`: el material, el archivo (relativo a la
+/// carpeta del archivo de escena), la colocación y si es suave. Las
+/// opciones van en cualquier orden, cada una una vez.
+fn mesh_line(line: &Line<'_>) -> Result<(usize, std::path::PathBuf, Placement, bool), SceneError> {
+    let args = line.args();
+    if args.len() < 2 {
+        return Err(line.error_at(
+            args.len(),
+            format!("a «mesh» le falta el material o el archivo; la forma es: {SYNTAX_MESH}"),
+        ));
+    }
+    let material = line.integer(0, "el índice de material")? as usize;
+    let scene_file = line.location().file;
+    let folder = Path::new(&scene_file).parent().unwrap_or(Path::new(""));
+    let file = folder.join(args[1].text);
+    let mut placement = Placement::default();
+    let mut smooth = false;
+    let mut seen: Vec<&str> = Vec::new();
+    let mut i = 2;
+    while i < args.len() {
+        let option = args[i].text;
+        if seen.contains(&option) {
+            return Err(line.error_at(i, format!("la opción «{option}» ya apareció en esta línea")));
+        }
+        let needs = |n: usize, at: usize| {
+            if at + n < args.len() {
+                Ok(())
+            } else {
+                Err(line.error_at(
+                    args.len(),
+                    format!("a «{option}» le faltan valores; la forma es: {SYNTAX_MESH}"),
+                ))
+            }
+        };
+        match option {
+            "scale" => {
+                needs(1, i)?;
+                let s = line.number(i + 1)?;
+                if s <= 0.0 {
+                    return Err(line.error_at(
+                        i + 1,
+                        format!("la escala de una malla debe ser positiva, se encontró {s}"),
+                    ));
+                }
+                placement.scale = s;
+                i += 2;
+            }
+            "rotate" => {
+                needs(3, i)?;
+                placement.rotate = line.vector(i + 1)?;
+                i += 4;
+            }
+            "translate" => {
+                needs(3, i)?;
+                placement.translate = line.vector(i + 1)?;
+                i += 4;
+            }
+            "smooth" => {
+                smooth = true;
+                i += 1;
+            }
+            other => {
+                return Err(line.error_at(
+                    i,
+                    format!(
+                        "opción desconocida {} de «mesh»; las opciones son scale, rotate, translate y smooth; la forma es: {SYNTAX_MESH}",
+                        quote(other)
+                    ),
+                ));
+            }
+        }
+        seen.push(option);
+    }
+    Ok((material, file, placement, smooth))
+}
