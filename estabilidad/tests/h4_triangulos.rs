@@ -243,7 +243,7 @@ fn acne(r: f64, origin_of: &dyn Fn(&Hit, Vector3) -> Vector3) -> usize {
     let mut shadowed = 0;
     for k in 0..400 {
         // Rayos desde lejos hacia puntos repartidos en la esfera.
-        let (a, b) = (k as f64 * 0.7853, k as f64 * 0.3183);
+        let (a, b) = (k as f64 * 2.399_963, k as f64 * 0.618_034);
         let target = Vector3::new(a.cos() * b.sin(), a.sin() * b.sin(), b.cos()) * (0.9 * r);
         let eye = target.try_normalize().unwrap() * (5.0 * r);
         let mut ray = Ray::new(eye, target - eye);
