@@ -47,6 +47,12 @@ const TRICKY: &[&str] = &[
     "\u{feff}image_size 4 4",
     "sphere 0 0 0 1 1 # comentario",
     "sphere 0\t0 0 1 1\r",
+    "triangle 0 0 0 0 1 0 0 0 1 0",
+    "triangle 0 0 0 0 0 0 0 0 0 0",
+    "triangle 0 1e308 0 0 -1e308 0 0 0 1e308 0",
+    "mesh 0 no-existe.obj",
+    "mesh 0 x.obj scale 0",
+    "mesh 0 x.obj smooth smooth",
 ];
 
 /// Valores con los que se reemplaza un número.

@@ -200,3 +200,33 @@ fn las_practicas_anteriores_dicen_de_quien_son_triangle_y_mesh() {
     let e = parse_scene::<tema1_mallas::tema3_paralelo::Scene>(&text, "t.txt").unwrap_err();
     assert!(e.message.contains("tema 4.1"), "{e}");
 }
+
+#[test]
+fn una_malla_cuenta_una_vez_en_la_sombra_y_cada_triangulo_suelto_tambien() {
+    use tema1_mallas::calculate_shadow;
+    // Un cubo de vidrio (transmit 0.5) entre el suelo y la luz: el rayo de
+    // sombra cruza dos de sus caras, pero la malla es un objeto: 0.5.
+    let glass = "material 1 1 1  0 0 1  0 0.5 1.5\n";
+    let dir = folder(
+        "sombra",
+        &format!("{glass}mesh 2 cubo.obj translate -0.5 -0.5 2\n"),
+        &[("cubo.obj", CUBE)],
+    );
+    let scene = load(&dir).unwrap();
+    let world = MeshWorld::new(&scene);
+    let light = Vector3::new(0.0, 0.0, 10.0);
+    assert_eq!(
+        calculate_shadow(&world, Vector3::new(0.0, 0.0, 0.01), light),
+        0.5
+    );
+    // Dos triángulos sueltos del mismo vidrio: dos objetos, 0.25.
+    let text = format!(
+        "{BASE}{glass}triangle 2  -1 -1 2  1 -1 2  0 1 2\ntriangle 2  -1 -1 3  1 -1 3  0 1 3\n"
+    );
+    let scene = parse_scene::<Scene>(&text, "t.txt").unwrap().scene;
+    let world = MeshWorld::new(&scene);
+    assert_eq!(
+        calculate_shadow(&world, Vector3::new(0.0, 0.0, 0.01), light),
+        0.25
+    );
+}
