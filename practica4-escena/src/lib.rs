@@ -11,7 +11,9 @@ pub use camera::{Camera, CameraError};
 pub use checks::{MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE};
 pub use error::{Location, SceneError, Warning};
 pub use extension::SceneExtension;
-pub use parser::{Line, Loaded, SceneKeywords, Token, load_scene, parse_scene, quote};
+pub use parser::{
+    Line, Loaded, SceneKeywords, Token, closest_word, load_scene, parse_scene, quote,
+};
 pub use scene::{Scene, missing_material};
 
 /// La práctica anterior: `practica4_escena::practica3::Sphere`.

@@ -468,6 +468,21 @@ fn unknown_keyword<S: SceneKeywords>(line: &Line<'_>) -> SceneError {
     ))
 }
 
+/// La palabra de `candidates` más parecida a `word` (sin distinguir
+/// mayúsculas), si está a lo más a un tercio de sus letras (o a 2) de
+/// distancia de edición: la sugerencia de «¿quisiste decir…?».
+pub fn closest_word<'a>(word: &str, candidates: &[&'a str]) -> Option<&'a str> {
+    if word.len() > MAX_QUOTED {
+        return None;
+    }
+    candidates
+        .iter()
+        .map(|c| (edit_distance(&word.to_lowercase(), &c.to_lowercase()), *c))
+        .min()
+        .filter(|(d, _)| *d <= 2.max(word.chars().count() / 3))
+        .map(|(_, c)| c)
+}
+
 /// Distancia de edición de Levenshtein entre dos palabras (en caracteres).
 fn edit_distance(a: &str, b: &str) -> usize {
     let b: Vec<char> = b.chars().collect();

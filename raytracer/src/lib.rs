@@ -2,20 +2,21 @@
 
 use std::ops::Range;
 
-/// Todo lo anterior, por su nombre: `raytracer::tema1_mallas::Mesh`.
-pub use tema1_mallas;
-pub use tema1_mallas::*;
+/// Todo lo anterior, por su nombre: `raytracer::tema2_texturas::Texture`.
+pub use tema2_texturas;
+pub use tema2_texturas::*;
 
 /// La escena que lee el programa final: la del último tema del cuaderno.
-pub type FinalScene = tema1_mallas::Scene;
+pub type FinalScene = tema2_texturas::Scene;
 
 /// El mundo que recorre el programa final para una escena: esferas, planos,
-/// triángulos y mallas, como [`World`].
-pub type FinalWorld<'a> = MeshWorld<'a>;
+/// triángulos y mallas ([`MeshWorld`], tema 4.1), con sus texturas
+/// ([`Textured`], tema 4.2), como [`World`].
+pub type FinalWorld<'a> = Textured<'a, MeshWorld<'a>>;
 
 /// El mundo de `scene` (ver [`FinalWorld`]).
 pub fn world(scene: &FinalScene) -> FinalWorld<'_> {
-    MeshWorld::new(scene)
+    Textured::new(MeshWorld::new(scene), scene, &scene.camera)
 }
 
 /// El trazador completo del programa final sobre `world`: Whitted con
@@ -75,6 +76,25 @@ pub fn fingerprint(scene: &FinalScene) -> u64 {
             .iter()
             .flatten()
             .for_each(|&i| mix(f64::from(i)));
+    }
+    // Las texturas: su descripción, y los texels de cada imagen.
+    for (material, texture) in &scene.textures {
+        mix(*material as f64);
+        if let Texture::Image { image, .. } = texture {
+            for c in &image.levels[0].texels {
+                [c.r, c.g, c.b].into_iter().for_each(&mut mix);
+            }
+        }
+        let text = match texture {
+            Texture::Image {
+                filter,
+                wrap,
+                scale,
+                ..
+            } => format!("{filter:?} {wrap:?} {scale:?}"),
+            other => format!("{other:?}"),
+        };
+        text.bytes().for_each(|b| mix(f64::from(b)));
     }
     hash
 }

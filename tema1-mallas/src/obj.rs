@@ -107,10 +107,12 @@ pub fn load_obj(
             let n = Vector3::new(f64::from(n[0]), f64::from(n[1]), f64::from(n[2]));
             placement.rotate(n).try_normalize().unwrap_or(Vector3::ZERO)
         }));
+        // En un OBJ, `v` crece hacia arriba de la imagen; en una textura del
+        // cuaderno, la fila 0 es la de arriba (`v = 0`): se invierte.
         texcoords.extend(
             m.texcoords
                 .chunks_exact(2)
-                .map(|t| [f64::from(t[0]), f64::from(t[1])]),
+                .map(|t| [f64::from(t[0]), 1.0 - f64::from(t[1])]),
         );
         triangles.extend(
             m.indices
@@ -205,10 +207,11 @@ fn check_obj(text: &str, name: &str) -> Result<(), ObjError> {
 /// Revisa un índice de una cara: `kind` 0 vértice, 1 textura, 2 normal;
 /// `count` es cuántos hay definidos hasta esa línea.
 fn check_index(text: &str, count: usize, kind: usize) -> Result<(), String> {
-    let what = ["vértice", "coordenada de textura", "normal"][kind];
+    let what = ["el vértice", "la coordenada de textura", "la normal"][kind];
     let Ok(index) = text.parse::<i64>() else {
         return Err(format!(
-            "el índice de {what} {} no es un número entero",
+            "el índice de {} {} no es un número entero",
+            &what[3..],
             tema3_paralelo::quote(text)
         ));
     };
@@ -216,7 +219,7 @@ fn check_index(text: &str, count: usize, kind: usize) -> Result<(), String> {
     let resolved = if index < 0 { count + index + 1 } else { index };
     if index == 0 || resolved < 1 || resolved > count {
         return Err(format!(
-            "la cara usa el {what} {index}, que no existe: hasta esta línea hay {count} (los índices van de 1 a {count}, o de −1 hacia atrás)"
+            "la cara usa {what} {index}, que no existe: hasta esta línea hay {count} (los índices van de 1 a {count}, o de −1 hacia atrás)"
         ));
     }
     Ok(())

@@ -44,11 +44,13 @@ impl World for MeshWorld<'_> {
         let mut closest = self.base.closest_hit(ray);
         let first = self.base.objects.len();
         for (i, triangle) in self.triangles.iter().enumerate() {
-            if let Some(t) = triangle.intersect(ray) {
-                ray.distance = t;
-                let point = ray.point_at(t);
+            if let Some(h) = triangle.moller_trumbore(ray) {
+                ray.distance = h.t;
+                let point = ray.point_at(h.t);
                 let normal = triangle.get_normal(point);
-                closest = Some(Hit::new(t, point, normal, first + i, triangle.material()));
+                let mut hit = Hit::new(h.t, point, normal, first + i, triangle.material());
+                hit.uv = [h.u, h.v]; // las baricéntricas: el espacio de textura (tema 4.2)
+                closest = Some(hit);
             }
         }
         let first = first + self.triangles.len();

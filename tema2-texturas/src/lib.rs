@@ -1,0 +1,15 @@
+#![doc = include_str!("../README.md")]
+
+mod mapping;
+mod scene;
+mod texture;
+mod world;
+
+pub use mapping::{plane_uv, sphere_density, sphere_uv, tangent_basis};
+pub use scene::{DEFAULT_FILTER, MAX_TEXELS, Scene, load_image};
+pub use texture::{Filter, Level, MipMap, Texture, Wrap, bricks, checker, marble, perlin};
+pub use world::Textured;
+
+/// El tema anterior, por su nombre: `tema2_texturas::tema1_mallas::Mesh`.
+pub use tema1_mallas;
+pub use tema1_mallas::*;

@@ -1,0 +1,318 @@
+//! La palabra clave `texture` y la lectura de imágenes.
+
+use std::path::Path;
+use std::sync::Arc;
+
+use tema1_mallas::{
+    Color, Line, Location, SceneError, SceneExtension, Warning, closest_word, describe_io_error,
+    extends_scene, missing_material, quote,
+};
+
+use crate::{Filter, Level, MipMap, Texture, Wrap};
+
+/// Los texels más que se aceptan en una imagen (2048 × 2048): con sus
+/// mipmaps, unos 128 MB en memoria. Se revisa antes de decodificarla.
+pub const MAX_TEXELS: u64 = 1 << 22;
+
+const SYNTAX: &str = "texture MATERIAL image ARCHIVO [filter NOMBRE] [wrap repeat|clamp|mirror] [scale SU SV]\n  o: texture MATERIAL checker|bricks|marble R1 G1 B1 R2 G2 B2 [scale SU SV]";
+const KINDS: &[&str] = &["image", "checker", "bricks", "marble"];
+const WRAPS: &[&str] = &["repeat", "clamp", "mirror"];
+/// El filtro por omisión, el que justifica la gráfica de la página
+/// «Texturas: error contra tiempo».
+pub const DEFAULT_FILTER: Filter = Filter::LinearMipmapLinear;
+
+/// La escena del tema 4.2: la del tema 4.1 (se lee como ella) más las
+/// texturas, cada una ligada a un material.
+#[derive(Debug, Clone, Default)]
+pub struct Scene {
+    /// La escena del tema 4.1.
+    base: tema1_mallas::Scene,
+    /// La textura de cada material que tiene una: `(material, textura)`.
+    pub textures: Vec<(usize, Texture)>,
+    /// Dónde se nombró el material de cada textura.
+    material_refs: Vec<Location>,
+}
+
+extends_scene!(Scene => tema1_mallas::Scene);
+
+impl SceneExtension for Scene {
+    const KEYWORDS: &'static [&'static str] = &["texture"];
+
+    fn parse_line(
+        &mut self,
+        line: &Line<'_>,
+        warnings: &mut Vec<Warning>,
+    ) -> Result<bool, SceneError> {
+        if line.keyword() != "texture" {
+            return Ok(false);
+        }
+        let (material, texture) = texture_line(line)?;
+        if let Some(i) = self.textures.iter().position(|(m, _)| *m == material) {
+            warnings.push(line.warning(format!(
+                "el material {material} ya tenía una textura; vale la última"
+            )));
+            self.textures.remove(i);
+            self.material_refs.remove(i);
+        }
+        self.textures.push((material, texture));
+        self.material_refs.push(line.location_of(0));
+        Ok(true)
+    }
+
+    fn finish(&mut self, _file: &str, _warnings: &mut Vec<Warning>) -> Result<(), SceneError> {
+        for ((m, _), at) in self.textures.iter().zip(&self.material_refs) {
+            if *m >= self.materials.len() {
+                return Err(SceneError::new(
+                    at.clone(),
+                    missing_material(*m, self.materials.len()),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Scene {
+    /// La textura del material `m`, si tiene.
+    pub fn texture_of(&self, m: usize) -> Option<&Texture> {
+        self.textures.iter().find(|(t, _)| *t == m).map(|(_, t)| t)
+    }
+}
+
+/// Lee `texture MAT TIPO …`.
+fn texture_line(line: &Line<'_>) -> Result<(usize, Texture), SceneError> {
+    let args = line.args();
+    if args.len() < 2 {
+        return Err(line.error_at(args.len(), format!("faltan valores; la forma es: {SYNTAX}")));
+    }
+    let material = line.integer(0, "el índice de material")? as usize;
+    let kind = args[1].text;
+    let colours = |line: &Line<'_>| -> Result<(Color, Color), SceneError> {
+        if line.args().len() < 8 {
+            return Err(line.error_at(
+                line.args().len(),
+                format!("«{kind}» lleva dos colores, R1 G1 B1 R2 G2 B2; la forma es: {SYNTAX}"),
+            ));
+        }
+        Ok((line.color(2)?, line.color(5)?))
+    };
+    let mut options = Options::default();
+    let texture = match kind {
+        "image" => {
+            let Some(file) = args.get(2) else {
+                return Err(line.error_at(
+                    2,
+                    format!("falta el ARCHIVO de la imagen; la forma es: {SYNTAX}"),
+                ));
+            };
+            options.read(line, 3, true)?;
+            let scene_file = line.location().file;
+            let folder = Path::new(&scene_file).parent().unwrap_or(Path::new(""));
+            let image = load_image(&folder.join(file.text)).map_err(|why| line.error_at(2, why))?;
+            Texture::Image {
+                image: Arc::new(MipMap::new(image)),
+                filter: options.filter.unwrap_or(DEFAULT_FILTER),
+                wrap: options.wrap.unwrap_or_default(),
+                scale: options.scale,
+            }
+        }
+        "checker" | "bricks" | "marble" => {
+            let (a, b) = colours(line)?;
+            options.read(line, 8, false)?;
+            match kind {
+                "checker" => Texture::Checker {
+                    a,
+                    b,
+                    scale: options.scale,
+                },
+                "bricks" => Texture::Bricks {
+                    brick: a,
+                    mortar: b,
+                    scale: options.scale,
+                },
+                _ => Texture::Marble {
+                    a,
+                    b,
+                    scale: options.scale[0],
+                },
+            }
+        }
+        other => {
+            let hint = closest_word(other, KINDS)
+                .map_or(String::new(), |k| format!(" (¿quisiste decir «{k}»?)"));
+            return Err(line.error_at(
+                1,
+                format!("tipo de textura desconocido {}{hint}; los tipos son image, checker, bricks y marble", quote(other)),
+            ));
+        }
+    };
+    Ok((material, texture))
+}
+
+/// Las opciones que siguen a los valores de una textura.
+#[derive(Default)]
+struct Options {
+    filter: Option<Filter>,
+    wrap: Option<Wrap>,
+    scale: [f64; 2],
+}
+
+impl Options {
+    /// Lee las opciones desde el valor `from`; `image` dice si se aceptan
+    /// `filter` y `wrap` (sólo las imágenes se filtran).
+    fn read(&mut self, line: &Line<'_>, from: usize, image: bool) -> Result<(), SceneError> {
+        self.scale = [1.0, 1.0];
+        let args = line.args();
+        let mut i = from;
+        while i < args.len() {
+            let option = args[i].text;
+            let value = |k: usize| {
+                args.get(i + k).map(|t| t.text).ok_or_else(|| {
+                    line.error_at(
+                        args.len(),
+                        format!("a «{option}» le falta su valor; la forma es: {SYNTAX}"),
+                    )
+                })
+            };
+            match option {
+                "filter" if image => {
+                    let name = value(1)?;
+                    let found = Filter::ALL
+                        .iter()
+                        .find(|(_, n)| n.eq_ignore_ascii_case(name));
+                    let Some((filter, _)) = found else {
+                        let names: Vec<&str> = Filter::ALL.iter().map(|(_, n)| *n).collect();
+                        let hint = closest_word(name, &names)
+                            .map_or(String::new(), |n| format!(" (¿quisiste decir «{n}»?)"));
+                        return Err(line.error_at(
+                            i + 1,
+                            format!(
+                                "filtro desconocido {}{hint}; los filtros son {}",
+                                quote(name),
+                                names.join(", ")
+                            ),
+                        ));
+                    };
+                    self.filter = Some(*filter);
+                    i += 2;
+                }
+                "wrap" if image => {
+                    let name = value(1)?;
+                    self.wrap = Some(match name {
+                        "repeat" => Wrap::Repeat,
+                        "clamp" => Wrap::Clamp,
+                        "mirror" => Wrap::Mirror,
+                        _ => {
+                            let hint = closest_word(name, WRAPS)
+                                .map_or(String::new(), |n| format!(" (¿quisiste decir «{n}»?)"));
+                            return Err(line.error_at(
+                                i + 1,
+                                format!("modo de borde desconocido {}{hint}; los modos son repeat, clamp y mirror", quote(name)),
+                            ));
+                        }
+                    });
+                    i += 2;
+                }
+                "scale" => {
+                    value(1)?;
+                    let su = line.number(i + 1)?;
+                    // `marble` lleva un número; las demás, uno (igual en u y v) o dos.
+                    let two = args
+                        .get(i + 2)
+                        .is_some_and(|t| t.text.parse::<f64>().is_ok());
+                    let sv = if two { line.number(i + 2)? } else { su };
+                    for (k, s) in [(i + 1, su), (i + 1 + usize::from(two), sv)] {
+                        if s <= 0.0 {
+                            return Err(line.error_at(
+                                k,
+                                format!(
+                                    "la escala de una textura debe ser positiva, se encontró {s}"
+                                ),
+                            ));
+                        }
+                    }
+                    self.scale = [su, sv];
+                    i += 2 + usize::from(two);
+                }
+                "filter" | "wrap" => {
+                    return Err(line.error_at(
+                        i,
+                        format!("«{option}» es sólo para texturas de imagen: las procedurales se evalúan exactas en cada punto"),
+                    ));
+                }
+                other => {
+                    return Err(line.error_at(
+                        i,
+                        format!(
+                            "opción desconocida {} de «texture»; la forma es: {SYNTAX}",
+                            quote(other)
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Lee una imagen PNG o JPEG como el nivel 0 de una textura: cada canal de
+/// 8 bits, dividido entre 255, tal como está guardado (sin decodificar sRGB:
+/// el programa escribe sus imágenes igual, así que la textura se ve como en
+/// el archivo). El tamaño se revisa antes de decodificar.
+pub fn load_image(path: &Path) -> Result<Level, String> {
+    let name = path.display();
+    let reader = image::ImageReader::open(path)
+        .map_err(|e| {
+            format!(
+                "{name}: no se pudo abrir la imagen: {}",
+                describe_io_error(&e)
+            )
+        })?
+        .with_guessed_format()
+        .map_err(|e| {
+            format!(
+                "{name}: no se pudo leer la imagen: {}",
+                describe_io_error(&e)
+            )
+        })?;
+    if reader.format().is_none() {
+        return Err(format!(
+            "{name}: no es una imagen que se pueda leer; las texturas son PNG o JPEG"
+        ));
+    }
+    let (width, height) = reader
+        .into_dimensions()
+        .map_err(|e| format!("{name}: la imagen está dañada o su formato no se admite ({e}); las texturas son PNG o JPEG"))?;
+    let texels = u64::from(width) * u64::from(height);
+    if texels == 0 {
+        return Err(format!(
+            "{name}: la imagen mide {width}×{height}: no tiene ningún texel"
+        ));
+    }
+    if texels > MAX_TEXELS {
+        return Err(format!(
+            "{name}: la imagen mide {width}×{height} = {texels} texels; el máximo es {MAX_TEXELS} (2048×2048): redúcela"
+        ));
+    }
+    let decoded = image::ImageReader::open(path)
+        .and_then(|r| r.with_guessed_format())
+        .map_err(|e| format!("{name}: {}", describe_io_error(&e)))?
+        .decode()
+        .map_err(|e| format!("{name}: no se pudo decodificar la imagen ({e})"))?
+        .to_rgb8();
+    let texels = decoded
+        .pixels()
+        .map(|p| {
+            Color::new(
+                f64::from(p[0]) / 255.0,
+                f64::from(p[1]) / 255.0,
+                f64::from(p[2]) / 255.0,
+            )
+        })
+        .collect();
+    Ok(Level {
+        width: width as usize,
+        height: height as usize,
+        texels,
+    })
+}

@@ -1,0 +1,131 @@
+//! El mundo con texturas: el de cualquier escena, con el color de cada
+//! punto tomado de su textura.
+
+use tema1_mallas::{Camera, Hit, Material, Mesh, Object, Ray, Triangle, World};
+
+use crate::{Scene, Texture, plane_uv, sphere_density, sphere_uv};
+
+/// Un [`World`] cualquiera (`inner`) con texturas: la búsqueda de choques es
+/// la de `inner`, y [`World::material_at`] cambia el color del material por
+/// el de su textura en el punto. Es la costura de la Práctica V: el
+/// sombreado de las prácticas VI a IX no cambia.
+///
+/// El tamaño del píxel en la superficie (para elegir el nivel de mipmap) se
+/// estima con un **cono de rayo** (Akenine-Möller et al., *Ray Tracing Gems*,
+/// cap. 20, en su forma más simple): el píxel abre un ángulo `spread` desde
+/// el ojo, así que a distancia `d` cubre `spread·d`, y sobre una superficie
+/// vista con un ángulo θ respecto de su normal, `spread·d/|cos θ|`. Se
+/// calcula con la distancia y la dirección desde la cámara: exacto para lo
+/// que ve la cámara; para un reflejo o una refracción, el cono real es más
+/// ancho y la textura sale un poco más nítida de lo debido.
+#[derive(Debug, Clone)]
+pub struct Textured<'a, W> {
+    /// El mundo sin texturas.
+    pub inner: W,
+    /// La textura de cada material (o ninguna).
+    pub textures: Vec<Option<&'a Texture>>,
+    /// Los objetos de la Práctica IV (esferas y planos): se mapean aquí; los
+    /// demás (triángulos, mallas) traen su `uv` en el [`Hit`].
+    pub objects: &'a [Object],
+    /// Unidades de `(u, v)` por unidad de longitud de cada objeto del
+    /// mundo, en el orden de [`Hit::object`].
+    pub density: Vec<f64>,
+    /// La posición del ojo.
+    pub eye: tema1_mallas::Vector3,
+    /// El ángulo que abre un píxel, en radianes.
+    pub spread: f64,
+}
+
+impl<'a, W: World> Textured<'a, W> {
+    /// El mundo `inner` de la escena `scene` con sus texturas, visto desde
+    /// `camera`.
+    pub fn new(inner: W, scene: &'a Scene, camera: &Camera) -> Textured<'a, W> {
+        let textures = (0..scene.materials.len())
+            .map(|m| scene.texture_of(m))
+            .collect();
+        let mut density: Vec<f64> = scene
+            .objects
+            .iter()
+            .map(|o| match o {
+                Object::Sphere(s) => sphere_density(s),
+                Object::Plane(_) => 1.0,
+            })
+            .collect();
+        density.extend(scene.triangles.iter().map(triangle_density));
+        density.extend(scene.meshes.iter().map(mesh_density));
+        // Un píxel mide |vhor| a la distancia focal f1 (Práctica IV).
+        let spread = (camera.vhor.module() / camera.f1).atan();
+        Textured {
+            inner,
+            textures,
+            objects: &scene.objects,
+            density,
+            eye: camera.position,
+            spread,
+        }
+    }
+}
+
+/// `(u, v)` baricéntricas por unidad de longitud en un triángulo: la
+/// inversa de su tamaño, √(2·área).
+fn triangle_density(t: &Triangle) -> f64 {
+    1.0 / (t.v1 - t.v0).cross(t.v2 - t.v0).module().sqrt()
+}
+
+/// En una malla con `vt`, √(área en uv / área en el espacio); sin `vt`, las
+/// baricéntricas de un triángulo de tamaño medio.
+fn mesh_density(m: &Mesh) -> f64 {
+    let (mut world, mut uv) = (0.0, 0.0);
+    for (i, tri) in m.triangles.iter().enumerate() {
+        let [a, b, c] = m.vertices(i);
+        world += (b - a).cross(c - a).module();
+        if !m.texcoords.is_empty() {
+            let [ta, tb, tc] = tri.map(|k| m.texcoords[k as usize]);
+            uv += ((tb[0] - ta[0]) * (tc[1] - ta[1]) - (tc[0] - ta[0]) * (tb[1] - ta[1])).abs();
+        }
+    }
+    if m.texcoords.is_empty() {
+        1.0 / (world / m.triangles.len().max(1) as f64).sqrt()
+    } else {
+        (uv / world).sqrt()
+    }
+}
+
+impl<W: World> World for Textured<'_, W> {
+    fn materials(&self) -> &[Material] {
+        self.inner.materials()
+    }
+
+    // ANCHOR: material_at
+    /// El material del punto: el de la lista, con el color de su textura si
+    /// tiene una. Las coordenadas de una esfera o un plano se calculan aquí
+    /// ([`sphere_uv`], [`plane_uv`]); las de un triángulo o una malla vienen
+    /// en el choque.
+    fn material_at(&self, hit: &Hit) -> Material {
+        let mut material = self.inner.material_at(hit);
+        let Some(texture) = self.textures.get(hit.material).copied().flatten() else {
+            return material;
+        };
+        let uv = match self.objects.get(hit.object) {
+            Some(Object::Sphere(s)) => sphere_uv(s, hit.point),
+            Some(Object::Plane(p)) => plane_uv(p, hit.point),
+            None => hit.uv,
+        };
+        let to_point = hit.point - self.eye;
+        let distance = to_point.module();
+        let cos = (hit.normal.dot(to_point) / distance).abs().max(0.01);
+        let footprint =
+            self.spread * distance / cos * self.density.get(hit.object).copied().unwrap_or(1.0);
+        material.color = texture.color(uv, hit.point, footprint);
+        material
+    }
+    // ANCHOR_END: material_at
+
+    fn closest_hit(&self, ray: &mut Ray) -> Option<Hit> {
+        self.inner.closest_hit(ray)
+    }
+
+    fn for_each_blocker(&self, ray: &Ray, visit: &mut dyn FnMut(usize) -> bool) {
+        self.inner.for_each_blocker(ray, visit);
+    }
+}
