@@ -53,6 +53,11 @@ const TRICKY: &[&str] = &[
     "mesh 0 no-existe.obj",
     "mesh 0 x.obj scale 0",
     "mesh 0 x.obj smooth smooth",
+    "texture 0 checker 1 1 1 0 0 0 scale 4",
+    "texture 0 marble 1 1 1 0 0 0 scale 1e300",
+    "texture 0 bricks 1e308 1 1 0 0 0",
+    "texture 0 image no-existe.png filter LINEAR",
+    "texture 9 checker 1 1 1 0 0 0",
 ];
 
 /// Valores con los que se reemplaza un número.

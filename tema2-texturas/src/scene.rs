@@ -4,8 +4,8 @@ use std::path::Path;
 use std::sync::Arc;
 
 use tema1_mallas::{
-    Color, Line, Location, SceneError, SceneExtension, Warning, closest_word, describe_io_error,
-    extends_scene, missing_material, quote,
+    Color, Line, Location, Object3D, SceneError, SceneExtension, Warning, closest_word,
+    describe_io_error, extends_scene, magnitude_bound, missing_material, quote,
 };
 
 use crate::{Filter, Level, MipMap, Texture, Wrap};
@@ -59,6 +59,10 @@ impl SceneExtension for Scene {
         Ok(true)
     }
 
+    /// Cada textura es de un material que existe, y con las texturas el
+    /// color de un píxel sigue sin poder desbordarse: la cota de la
+    /// Práctica VIII, con el color de cada material texturizado en su
+    /// máximo posible (1 en cada canal).
     fn finish(&mut self, _file: &str, _warnings: &mut Vec<Warning>) -> Result<(), SceneError> {
         for ((m, _), at) in self.textures.iter().zip(&self.material_refs) {
             if *m >= self.materials.len() {
@@ -68,7 +72,29 @@ impl SceneExtension for Scene {
                 ));
             }
         }
-        Ok(())
+        let mut materials = self.materials.clone();
+        for (m, _) in &self.textures {
+            let c = &mut materials[*m].color;
+            *c = Color::new(c.r.abs().max(1.0), c.g.abs().max(1.0), c.b.abs().max(1.0));
+        }
+        let transmits = self
+            .objects
+            .iter()
+            .map(|o| o.material())
+            .chain(self.triangles.iter().map(|t| t.material))
+            .chain(self.meshes.iter().map(|m| m.material))
+            .filter_map(|m| materials.get(m))
+            .map(|m| m.transmit);
+        let n = f64::from(self.oversampling);
+        let finite = magnitude_bound(&materials, &self.lights, transmits, self.depth)
+            .is_ok_and(|b| (b * n * n).is_finite());
+        match (finite, self.material_refs.first()) {
+            (true, _) | (false, None) => Ok(()),
+            (false, Some(at)) => Err(SceneError::new(
+                at.clone(),
+                "con las texturas, el color de un rayo puede pasar de 1e308 (infinito en un f64): revisa las luces, reflect + transmit y depth",
+            )),
+        }
     }
 }
 
@@ -94,7 +120,16 @@ fn texture_line(line: &Line<'_>) -> Result<(usize, Texture), SceneError> {
                 format!("«{kind}» lleva dos colores, R1 G1 B1 R2 G2 B2; la forma es: {SYNTAX}"),
             ));
         }
-        Ok((line.color(2)?, line.color(5)?))
+        let (a, b) = (line.color(2)?, line.color(5)?);
+        for (at, c) in [(2, a), (5, b)] {
+            if ![c.r, c.g, c.b].iter().all(|v| (0.0..=1.0).contains(v)) {
+                return Err(line.error_at(
+                    at,
+                    "los colores de una textura van de 0 a 1 en cada canal, como los texels de una imagen",
+                ));
+            }
+        }
+        Ok((a, b))
     };
     let mut options = Options::default();
     let texture = match kind {

@@ -348,7 +348,10 @@ pub fn perlin(p: Vector3) -> f64 {
     };
     let (fx, fy, fz) = (p.x.floor(), p.y.floor(), p.z.floor());
     let (x, y, z) = (p.x - fx, p.y - fy, p.z - fz);
-    let (xi, yi, zi) = (fx as i64, fy as i64, fz as i64);
+    // La tabla se repite cada 256: tomar el resto antes de pasar a entero
+    // evita desbordar con coordenadas enormes (un `scale` de 1e300).
+    let cell = |f: f64| f.rem_euclid(256.0) as i64;
+    let (xi, yi, zi) = (cell(fx), cell(fy), cell(fz));
     let (u, v, w) = (fade(x), fade(y), fade(z));
     let a = hash(xi) + yi;
     let (aa, ab) = (hash(a) + zi, hash(a + 1) + zi);

@@ -32,7 +32,8 @@ pub struct Textured<'a, W> {
     pub density: Vec<f64>,
     /// La posición del ojo.
     pub eye: tema1_mallas::Vector3,
-    /// El ángulo que abre un píxel, en radianes.
+    /// El ángulo que abre una muestra (el píxel entre el sobremuestreo), en
+    /// radianes.
     pub spread: f64,
 }
 
@@ -53,8 +54,10 @@ impl<'a, W: World> Textured<'a, W> {
             .collect();
         density.extend(scene.triangles.iter().map(triangle_density));
         density.extend(scene.meshes.iter().map(mesh_density));
-        // Un píxel mide |vhor| a la distancia focal f1 (Práctica IV).
-        let spread = (camera.vhor.module() / camera.f1).atan();
+        // Un píxel mide |vhor| a la distancia focal f1 (Práctica IV); con
+        // sobremuestreo, cada muestra cubre 1/N del píxel por lado.
+        let spread =
+            (camera.vhor.module() / camera.f1).atan() / f64::from(scene.oversampling.max(1));
         Textured {
             inner,
             textures,

@@ -11,9 +11,11 @@ use tema2_texturas::{
     Image, LitScene, MeshWorld, Oversampled, Scene, Textured, Whitted, load_scene, render_with,
 };
 
-fn render(text: &str) -> Image {
+/// La escena `text` renderizada; `name` distingue el archivo temporal de
+/// cada prueba (corren a la vez).
+fn render(name: &str, text: &str) -> Image {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let file = Path::new(env!("CARGO_TARGET_TMPDIR")).join("tema2-figura.txt");
+    let file = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("tema2-{name}.txt"));
     std::fs::write(
         &file,
         text.replace("../datos/", &format!("{}/datos/", dir.display())),
@@ -42,7 +44,7 @@ fn scene_text() -> String {
 
 #[test]
 fn esfera_con_foto_plano_al_horizonte_marmol_y_cubo_con_vt() {
-    let image = render(&scene_text());
+    let image = render("figura", &scene_text());
     let golden = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden/texturas.png");
     check_golden(&image, &golden).unwrap();
 }
@@ -58,7 +60,7 @@ fn sin_texturas_la_misma_escena_es_la_de_los_colores_del_material() {
         .filter(|l| !l.starts_with("texture"))
         .map(|l| format!("{l}\n"))
         .collect();
-    let (a, b) = (render(&text), render(&plain));
+    let (a, b) = (render("con", &text), render("sin", &plain));
     let background = |i: &Image| {
         i.data
             .iter()
