@@ -1,80 +1,149 @@
 //! `calificar`: las pruebas oficiales contra el `src/` de cada estudiante.
+//!
+//! - [`items`]: qué se califica (las tablas y las figuras de los proyectos);
+//! - [`workshop`]: el taller de calificación (este repositorio con el `src/`
+//!   del estudiante);
+//! - [`compile`]: compilar las pruebas oficiales en el taller;
+//! - [`run`]: ejecutarlas, con límites de tiempo y memoria y, con
+//!   `--aislado`, dentro de bubblewrap;
+//! - [`verify`]: `cargo xtask verificar`.
+
+mod compile;
+mod items;
+mod run;
+mod verify;
+mod workshop;
 
 use std::fmt::Write as _;
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use crate::{PRACTICAS, root};
+pub use verify::verificar;
 
-/// Tiempo máximo de las pruebas de una práctica (un ciclo infinito no debe
-/// detener la calificación de todo el grupo).
-const TIME_LIMIT: Duration = Duration::from_secs(300);
-/// Tiempo máximo de la compilación de un taller (la primera incluye las dependencias).
-const BUILD_TIME_LIMIT: Duration = Duration::from_secs(1800);
+use crate::{PRACTICAS, practica_index, root};
+use items::Graded;
+use run::{Limits, Runner, Verdict};
 
 /// El resultado de una práctica.
 #[derive(Debug, Clone, Default)]
-struct Score {
-    passed: usize,
-    total: usize,
+pub struct Score {
+    pub passed: usize,
+    /// Las pruebas oficiales, aunque no compile.
+    pub total: usize,
     /// Las pruebas aprobadas (para `--esperar 0`).
-    passing: Vec<String>,
+    pub passing: Vec<String>,
     /// La primera prueba fallida y lo que dijo.
-    first_failure: Option<(String, String)>,
-    /// Si no compiló o se pasó de tiempo.
-    problem: Option<String>,
+    pub first_failure: Option<(String, String)>,
+    /// Si no compiló, falta o no se pudo ejecutar.
+    pub problem: Option<String>,
+    /// Las prácticas anteriores que se tomaron de la solución para compilar
+    /// ésta (porque las del estudiante no compilan o faltan).
+    pub with_solution_of: Vec<&'static str>,
+    /// Pruebas que el ejecutable lista y las fuentes oficiales no declaran (no
+    /// cuentan).
+    pub unknown: Vec<String>,
 }
 
-/// Las tablas oficiales de un crate: `tests/tabla_*.rs`.
-fn tables(crate_dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = fs::read_dir(crate_dir.join("tests"))
-        .into_iter()
-        .flatten()
-        .flatten()
-        .filter_map(|e| {
-            let name = e.file_name().to_string_lossy().into_owned();
-            (name.starts_with("tabla_") && name.ends_with(".rs"))
-                .then(|| name.trim_end_matches(".rs").to_string())
-        })
-        .collect();
-    names.sort();
-    names
+/// Un estudiante calificado.
+#[derive(Debug, Clone)]
+pub struct Row {
+    pub name: String,
+    pub scores: Vec<Score>,
+    /// Lo que conviene revisar a mano en su código.
+    pub warnings: Vec<String>,
+}
+
+/// Las opciones de `calificar`.
+#[derive(Debug, Clone)]
+pub struct Options {
+    pub dir: PathBuf,
+    pub csv: Option<PathBuf>,
+    /// Para la integración continua: exige 100 % (la solución) o 0 % (el esqueleto).
+    pub expect: Option<u32>,
+    /// Sólo estas prácticas (para la integración continua).
+    pub only: Option<Vec<String>>,
+    /// Las prácticas anteriores a ésta (índice en [`PRACTICAS`]) se dan
+    /// resueltas: no se califican y se toman de este repositorio.
+    pub desde: usize,
+    pub limits: Limits,
+    pub isolated: bool,
+}
+
+impl Options {
+    pub fn new(dir: PathBuf) -> Options {
+        Options {
+            dir,
+            csv: None,
+            expect: None,
+            only: None,
+            desde: 0,
+            limits: Limits::default(),
+            isolated: false,
+        }
+    }
 }
 
 pub fn calificar(args: &[String]) -> Result<(), String> {
     let mut dir = None;
-    let mut csv = None;
-    let mut expect: Option<u32> = None;
-    let mut only: Option<String> = None;
+    let mut opts = Options::new(PathBuf::new());
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
             "--csv" => {
-                csv = Some(PathBuf::from(
+                opts.csv = Some(PathBuf::from(
                     it.next().ok_or("a --csv le falta el ARCHIVO")?,
                 ))
             }
-            // Para la integración continua: exige 100 % (la solución) o 0 % (el esqueleto).
+            "--desde" => {
+                opts.desde = practica_index(it.next().ok_or("a --desde le falta la práctica")?)?;
+            }
+            "--memoria" => {
+                opts.limits.memory_mib = it
+                    .next()
+                    .and_then(|v| v.parse().ok())
+                    .ok_or("--memoria lleva los MiB de cada proceso de prueba (0: sin límite)")?;
+            }
+            "--aislado" => opts.isolated = true,
             "--esperar" => {
-                expect = Some(
+                opts.expect = Some(
                     it.next()
                         .and_then(|v| v.parse().ok())
                         .filter(|v| *v == 0 || *v == 100)
                         .ok_or("--esperar lleva 0 o 100")?,
                 );
             }
-            "--solo" => only = Some(it.next().ok_or("a --solo le falta el crate")?.clone()),
+            "--solo" => {
+                let list = it.next().ok_or("a --solo le faltan los crates")?;
+                opts.only = Some(list.split(',').map(str::to_string).collect());
+            }
             s if s.starts_with('-') => return Err(format!("opción desconocida «{s}»")),
             s => dir = Some(PathBuf::from(s)),
         }
     }
-    let dir = dir.ok_or("falta DIR: un taller, o una carpeta con un taller por estudiante")?;
+    opts.dir = dir.ok_or("falta DIR: un taller, o una carpeta con un taller por estudiante")?;
+    let (graded, rows) = grade(&opts)?;
+    if let Some(csv) = &opts.csv {
+        fs::write(csv, csv_text(&graded, &rows)).map_err(|e| format!("{}: {e}", csv.display()))?;
+        println!("\nCSV escrito en {}", csv.display());
+    }
+    let defects = defects(&opts, &graded, &rows);
+    if !defects.is_empty() {
+        return Err(format!(
+            "la calificación no es la esperada:\n  {}",
+            defects.join("\n  ")
+        ));
+    }
+    Ok(())
+}
+
+/// Califica cada taller de `opts.dir` e imprime su tabla.
+pub fn grade(opts: &Options) -> Result<(Vec<Graded>, Vec<Row>), String> {
+    let dir = &opts.dir;
     let students: Vec<PathBuf> = if dir.join("Cargo.toml").exists() {
         vec![dir.clone()]
     } else {
-        let mut v: Vec<PathBuf> = fs::read_dir(&dir)
+        let mut v: Vec<PathBuf> = fs::read_dir(dir)
             .map_err(|e| format!("{}: {e}", dir.display()))?
             .flatten()
             .map(|e| e.path())
@@ -89,411 +158,376 @@ pub fn calificar(args: &[String]) -> Result<(), String> {
             dir.display()
         ));
     }
-
     let root = root();
     let work = root.join("target/calificar");
     let workshop = work.join("taller");
     let target = work.join("target");
-    let graded: Vec<(&str, &str, Vec<String>)> = PRACTICAS
-        .iter()
-        .map(|(c, l)| (*c, *l, tables(&root.join(c))))
-        .filter(|(c, _, t)| !t.is_empty() && only.as_deref().is_none_or(|o| o == *c))
+    let index = |c: &str| PRACTICAS.iter().position(|(p, _)| *p == c);
+    if let Some(only) = &opts.only {
+        if let Some(bad) = only.iter().find(|c| index(c).is_none()) {
+            return Err(format!("--solo: «{bad}» no es una práctica"));
+        }
+    }
+    let graded: Vec<Graded> = items::graded(&root)?
+        .into_iter()
+        .filter(|g| index(g.crate_name).is_some_and(|i| i >= opts.desde))
+        .filter(|g| {
+            opts.only
+                .as_ref()
+                .is_none_or(|o| o.iter().any(|c| c == g.crate_name))
+        })
         .collect();
-    // Cuántas pruebas tiene cada tabla oficial, para cuando algo no compila.
-    let totals: Vec<usize> = graded
-        .iter()
-        .map(|(c, _, t)| official_total(&root, c, t))
-        .collect::<Result<_, _>>()?;
-
+    fs::create_dir_all(&workshop).map_err(|e| format!("{}: {e}", workshop.display()))?;
+    let runner = Runner::new(
+        opts.limits.clone(),
+        opts.isolated,
+        &workshop,
+        std::slice::from_ref(&target),
+        &target.join("tmp"),
+    )?;
+    let memory = match opts.limits.memory_mib {
+        0 => "sin límite".to_string(),
+        m => format!("{m} MiB por proceso"),
+    };
+    println!(
+        "Calificando {} taller(es). Procesos de prueba a la vez: {}; memoria: {memory}; {}.",
+        students.len(),
+        runner.jobs,
+        if opts.isolated {
+            "aislados con bubblewrap"
+        } else {
+            "sin aislar (con código que no conoces, usa --aislado)"
+        }
+    );
+    let ctx = Ctx {
+        root: &root,
+        workshop: &workshop,
+        target: &target,
+        graded: &graded,
+        desde: opts.desde,
+        runner: &runner,
+    };
     let mut rows = Vec::new();
-    let mut defects = Vec::new();
     for student in &students {
         let name = student
             .canonicalize()
             .ok()
             .and_then(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
             .unwrap_or_else(|| student.display().to_string());
-        prepare(&root, student, &workshop)?;
-        println!("\n== {name}");
-        println!(
-            "{:<24} {:>10}  primera prueba fallida",
-            "práctica", "aprobadas"
-        );
-        let mut scores = Vec::new();
-        let built = build_tables(&workshop, &target, &graded);
-        for ((crate_name, label, _), &total) in graded.iter().zip(&totals) {
-            let mut score = match &built {
-                Ok((executables, log)) => {
-                    run_tables(&workshop.join(crate_name), crate_name, executables, log)
+        let start = Instant::now();
+        let (scores, warnings) = ctx.grade_student(student)?;
+        let row = Row {
+            name,
+            scores,
+            warnings,
+        };
+        print_row(&graded, &row, start.elapsed());
+        rows.push(row);
+    }
+    Ok((graded, rows))
+}
+
+/// Lo que no cambia de un estudiante a otro.
+struct Ctx<'a> {
+    root: &'a Path,
+    workshop: &'a Path,
+    target: &'a Path,
+    graded: &'a [Graded],
+    desde: usize,
+    runner: &'a Runner,
+}
+
+impl Ctx<'_> {
+    /// Califica cada práctica por su cuenta: si una no compila (o falta), las
+    /// siguientes se compilan con la solución de ésa, en otra vuelta.
+    fn grade_student(&self, student: &Path) -> Result<(Vec<Score>, Vec<String>), String> {
+        let given = |c: &str| PRACTICAS[..self.desde].iter().any(|(p, _)| *p == c);
+        let missing = workshop::prepare(self.root, student, self.workshop, &given)?;
+        let mut warnings = Vec::new();
+        for (c, _) in &PRACTICAS[self.desde..] {
+            if !missing.contains(c) && workshop::has_anchors(self.root, c) {
+                let src = self.workshop.join(c).join("src");
+                warnings.extend(workshop::suspicious(&src, c));
+            }
+        }
+        // Las prácticas con el src/ de la solución, y por qué no se califican.
+        let mut replaced: Vec<(&'static str, String)> = missing
+            .iter()
+            .map(|c| (*c, format!("falta {c}/src en la entrega")))
+            .collect();
+        let mut scores: Vec<Option<Score>> = vec![None; self.graded.len()];
+        while scores.iter().any(Option::is_none) {
+            // Las que tienen la solución en esta compilación.
+            let in_build: Vec<&str> = replaced.iter().map(|(c, _)| *c).collect();
+            let tests: Vec<(&str, &str)> = self
+                .graded
+                .iter()
+                .zip(&scores)
+                .filter(|(_, s)| s.is_none())
+                .flat_map(|(g, _)| g.suites.iter().map(|s| (g.crate_name, s.target.as_str())))
+                .collect();
+            let build = compile::build(self.workshop, self.target, &tests)?;
+            // Una práctica que no compila: sólo la primera de cada vuelta es
+            // seguro culpa suya; las siguientes se vuelven a compilar con la
+            // solución de ella.
+            let mut changed = false;
+            for (i, (crate_name, _)) in PRACTICAS.iter().enumerate() {
+                let replaced_now = replaced.iter().any(|(c, _)| c == crate_name);
+                if let Some(error) = build.error(crate_name) {
+                    if changed {
+                        continue;
+                    }
+                    changed = true;
+                    if !replaced_now && i >= self.desde {
+                        replaced.push((crate_name, format!("no compila: {error}")));
+                        workshop::use_solution(self.root, self.workshop, crate_name)?;
+                    } else {
+                        // La solución no compila con lo anterior del estudiante (que
+                        // cambió algo que ésta usa): la solución de todo lo anterior.
+                        let before: Vec<&str> = PRACTICAS[..i]
+                            .iter()
+                            .map(|(c, _)| *c)
+                            .filter(|c| !replaced.iter().any(|(r, _)| r == c))
+                            .filter(|c| !given(c))
+                            .collect();
+                        if before.is_empty() {
+                            return Err(format!("la solución de {crate_name} no compila: {error}"));
+                        }
+                        for c in before {
+                            let why =
+                                format!("{c} no es compatible con la solución de {crate_name}");
+                            replaced.push((c, why));
+                            workshop::use_solution(self.root, self.workshop, c)?;
+                        }
+                    }
+                    continue;
                 }
-                Err(problem) => Score {
-                    problem: Some(problem.clone()),
-                    ..Score::default()
-                },
-            };
-            score.total = score.total.max(total);
-            let status = match (&score.problem, &score.first_failure) {
-                (Some(p), _) => p.clone(),
-                (None, Some((test, message))) => format!("{test}: {message}"),
-                (None, None) => String::new(),
-            };
+                let Some(g) = self.graded.iter().position(|g| g.crate_name == *crate_name) else {
+                    continue;
+                };
+                if scores[g].is_some() {
+                    continue;
+                }
+                let exes: Option<Vec<&Path>> = self.graded[g]
+                    .suites
+                    .iter()
+                    .map(|s| build.executable(crate_name, &s.target))
+                    .collect();
+                match exes {
+                    Some(exes) => {
+                        let problem = replaced
+                            .iter()
+                            .find(|(c, _)| c == crate_name)
+                            .map(|(_, why)| why.clone());
+                        let with_solution_of = in_build
+                            .iter()
+                            .copied()
+                            .filter(|c| index_of(c) < i)
+                            .collect();
+                        let mut score = self.run(&self.graded[g], &exes, problem.is_none())?;
+                        score.problem = problem;
+                        score.with_solution_of = with_solution_of;
+                        scores[g] = Some(score);
+                    }
+                    None if changed => {}
+                    None => {
+                        return Err(format!(
+                            "las pruebas de {crate_name} no se compilaron, sin un error del \
+                             compilador:\n{}",
+                            build.failure.as_deref().unwrap_or("(cargo no dijo nada)")
+                        ));
+                    }
+                }
+            }
+        }
+        Ok((scores.into_iter().flatten().collect(), warnings))
+    }
+
+    /// Lista las pruebas oficiales de cada ejecutable y, con `execute`, las
+    /// ejecuta (sin `execute`, sólo cuenta el total: la práctica no se
+    /// califica).
+    fn run(&self, graded: &Graded, exes: &[&Path], execute: bool) -> Result<Score, String> {
+        let crate_dir = self.workshop.join(graded.crate_name);
+        let deadline = Instant::now() + self.runner.limits.practica;
+        let mut score = Score::default();
+        for (suite, exe) in graded.suites.iter().zip(exes) {
+            let listing = self.runner.list(exe, &crate_dir)?;
+            let (names, unknown) = items::official_names(&listing, suite, &graded.sources);
+            score.total += names.len();
+            score.unknown.extend(unknown);
+            if !execute {
+                continue;
+            }
+            // Una figura elegida que no está en el ejecutable cuenta como fallida.
+            let (present, absent): (Vec<String>, Vec<String>) =
+                names.into_iter().partition(|n| listing.contains(n));
+            let mut verdicts = self.runner.run_suite(exe, &crate_dir, &present, deadline);
+            verdicts.extend(absent.into_iter().map(|n| {
+                (
+                    n,
+                    Verdict::Fail("no está en el ejecutable de pruebas".into()),
+                )
+            }));
+            for (name, verdict) in verdicts {
+                match verdict {
+                    Verdict::Pass => {
+                        score.passed += 1;
+                        score.passing.push(name);
+                    }
+                    Verdict::Fail(why) => {
+                        if score.first_failure.is_none() {
+                            score.first_failure = Some((name, why));
+                        }
+                    }
+                }
+            }
+        }
+        Ok(score)
+    }
+}
+
+fn index_of(crate_name: &str) -> usize {
+    PRACTICAS
+        .iter()
+        .position(|(c, _)| *c == crate_name)
+        .unwrap_or(usize::MAX)
+}
+
+/// El renglón de la tabla de un estudiante: la columna de la derecha.
+fn status(score: &Score) -> String {
+    let mut parts = Vec::new();
+    if !score.with_solution_of.is_empty() {
+        parts.push(format!(
+            "(con {} de la solución)",
+            score.with_solution_of.join(", ")
+        ));
+    }
+    match (&score.problem, &score.first_failure) {
+        (Some(p), _) => parts.push(p.clone()),
+        (None, Some((test, message))) => parts.push(format!("{test}: {message}")),
+        (None, None) => {}
+    }
+    parts.join(" ")
+}
+
+fn print_row(graded: &[Graded], row: &Row, elapsed: Duration) {
+    println!("\n== {}", row.name);
+    println!(
+        "{:<24} {:>10}  primera prueba fallida",
+        "práctica", "aprobadas"
+    );
+    for (g, score) in graded.iter().zip(&row.scores) {
+        println!(
+            "{:<24} {:>10}  {}",
+            g.crate_name,
+            format!("{}/{}", score.passed, score.total),
+            status(score)
+        );
+    }
+    let (passed, total) = sums(&row.scores);
+    println!(
+        "{:<24} {:>10}  {:.1} % (calificado en {:.1} s)",
+        "total",
+        format!("{passed}/{total}"),
+        percent(passed, total),
+        elapsed.as_secs_f64()
+    );
+    for (g, score) in graded.iter().zip(&row.scores) {
+        if !score.unknown.is_empty() {
             println!(
-                "{:<24} {:>10}  {status}",
-                format!("{crate_name}"),
-                format!("{}/{}", score.passed, score.total)
+                "aviso: {}: el ejecutable lista pruebas que las fuentes oficiales no declaran (no cuentan): {}",
+                g.crate_name,
+                score.unknown.join(", ")
             );
-            match expect {
-                Some(100) if score.passed != score.total || score.total == 0 => {
+        }
+    }
+    if !row.warnings.is_empty() {
+        println!("revisa a mano (puede aparentar pruebas aprobadas o traer código de fuera):");
+        for w in &row.warnings {
+            println!("  {w}");
+        }
+    }
+}
+
+fn sums(scores: &[Score]) -> (usize, usize) {
+    (
+        scores.iter().map(|s| s.passed).sum(),
+        scores.iter().map(|s| s.total).sum(),
+    )
+}
+
+fn percent(passed: usize, total: usize) -> f64 {
+    100.0 * passed as f64 / total.max(1) as f64
+}
+
+/// Un renglón por estudiante: `aprobadas/total` de cada práctica, el
+/// porcentaje (cada prueba vale lo mismo) y las notas.
+fn csv_text(graded: &[Graded], rows: &[Row]) -> String {
+    let quote = |s: &str| format!("\"{}\"", s.replace('"', "\"\""));
+    let mut text = String::from("alumno");
+    for g in graded {
+        let _ = write!(text, ",{}", g.crate_name);
+    }
+    text.push_str(",porcentaje,notas\n");
+    for row in rows {
+        let _ = write!(text, "{}", quote(&row.name));
+        for s in &row.scores {
+            let _ = write!(text, ",{}/{}", s.passed, s.total);
+        }
+        let (passed, total) = sums(&row.scores);
+        let mut notes: Vec<String> = graded
+            .iter()
+            .zip(&row.scores)
+            .filter_map(|(g, s)| {
+                let st = status(&Score {
+                    first_failure: None,
+                    ..s.clone()
+                });
+                (!st.is_empty()).then(|| format!("{}: {st}", g.crate_name))
+            })
+            .collect();
+        notes.extend(row.warnings.iter().map(|w| format!("revisar {w}")));
+        let _ = writeln!(
+            text,
+            ",{:.1},{}",
+            percent(passed, total),
+            quote(&notes.join("; "))
+        );
+    }
+    text
+}
+
+/// Lo que no cumple `--esperar`.
+fn defects(opts: &Options, graded: &[Graded], rows: &[Row]) -> Vec<String> {
+    let mut defects = Vec::new();
+    for row in rows {
+        let name = &row.name;
+        if opts.expect == Some(100) && !row.warnings.is_empty() {
+            defects.push(format!("{name}: avisos en la solución: {:?}", row.warnings));
+        }
+        for (g, s) in graded.iter().zip(&row.scores) {
+            let (label, c) = (g.label, g.crate_name);
+            match opts.expect {
+                Some(100)
+                    if s.passed != s.total
+                        || s.total == 0
+                        || s.problem.is_some()
+                        || !s.unknown.is_empty() =>
+                {
                     defects.push(format!(
-                        "{name}: {label} ({crate_name}) aprueba {}/{}",
-                        score.passed, score.total
+                        "{name}: {label} ({c}) aprueba {}/{}: {}",
+                        s.passed,
+                        s.total,
+                        status(s)
                     ))
                 }
-                Some(0) if score.passed > 0 => defects.push(format!(
-                    "{name}: {label} ({crate_name}): estas pruebas pasan sin escribir nada: {}",
-                    score.passing.join(", ")
+                Some(0) if s.passed > 0 => defects.push(format!(
+                    "{name}: {label} ({c}): estas pruebas pasan sin escribir nada: {}",
+                    s.passing.join(", ")
                 )),
                 _ => {}
             }
-            scores.push(score);
-        }
-        rows.push((name, scores));
-    }
-
-    if let Some(csv) = csv {
-        let mut text = String::from("alumno");
-        for (c, _, _) in &graded {
-            let _ = write!(text, ",{c}");
-        }
-        text.push_str(",porcentaje\n");
-        for (name, scores) in &rows {
-            let _ = write!(text, "{}", name.replace(',', " "));
-            for s in scores {
-                let _ = write!(text, ",{}/{}", s.passed, s.total);
-            }
-            let passed: usize = scores.iter().map(|s| s.passed).sum();
-            let total: usize = scores.iter().map(|s| s.total).sum();
-            let _ = writeln!(text, ",{:.1}", 100.0 * passed as f64 / total.max(1) as f64);
-        }
-        fs::write(&csv, text).map_err(|e| format!("{}: {e}", csv.display()))?;
-        println!("\nCSV escrito en {}", csv.display());
-    }
-    if !defects.is_empty() {
-        return Err(format!(
-            "la calificación no es la esperada:\n  {}",
-            defects.join("\n  ")
-        ));
-    }
-    Ok(())
-}
-
-/// Arma el taller de calificación: todo de este repositorio salvo el `src/`
-/// de cada práctica, que viene del estudiante. La carpeta se reutiliza entre
-/// estudiantes y sólo se reescriben los archivos que cambian, así cargo sólo
-/// recompila los crates en los que dos estudiantes difieren.
-fn prepare(root: &Path, student: &Path, workshop: &Path) -> Result<(), String> {
-    let err = |e: std::io::Error| format!("no se pudo preparar la calificación: {e}");
-    let official_src = |p: &Path| PRACTICAS.iter().any(|(c, _)| p == root.join(c).join("src"));
-    sync_tree(
-        root,
-        workshop,
-        &|p| official_src(p) || p == root.join("docs"),
-        false,
-    )
-    .map_err(err)?;
-    for (crate_name, _) in PRACTICAS {
-        let theirs = student.join(crate_name).join("src");
-        let ours = workshop.join(crate_name).join("src");
-        // Un taller hecho con --sin-resueltas no trae las prácticas resueltas.
-        let from = if theirs.exists() {
-            theirs
-        } else {
-            root.join(crate_name).join("src")
-        };
-        sync_tree(&from, &ours, &|_| false, true).map_err(err)?;
-    }
-    // El libro no se califica: fuera del espacio de trabajo de calificación.
-    let manifest = workshop.join("Cargo.toml");
-    let text = fs::read_to_string(&manifest).map_err(err)?;
-    write_if_changed(&manifest, text.replace("    \"docs\",\n", "").as_bytes()).map_err(err)?;
-    Ok(())
-}
-
-/// Copia `from` en `to` escribiendo sólo los archivos distintos (sin tocar la
-/// fecha de los iguales); con `prune`, borra lo que sobra en `to`.
-fn sync_tree(
-    from: &Path,
-    to: &Path,
-    skip: &dyn Fn(&Path) -> bool,
-    prune: bool,
-) -> std::io::Result<()> {
-    fs::create_dir_all(to)?;
-    let mut names = Vec::new();
-    for entry in fs::read_dir(from)? {
-        let entry = entry?;
-        let name = entry.file_name();
-        let path = entry.path();
-        if name == "target" || name == ".git" || skip(&path) {
-            continue;
-        }
-        names.push(name.clone());
-        let dest = to.join(&name);
-        if entry.file_type()?.is_dir() {
-            sync_tree(&path, &dest, skip, prune)?;
-        } else {
-            write_if_changed(&dest, &fs::read(&path)?)?;
         }
     }
-    if prune {
-        for entry in fs::read_dir(to)? {
-            let entry = entry?;
-            if !names.contains(&entry.file_name()) {
-                if entry.file_type()?.is_dir() {
-                    fs::remove_dir_all(entry.path())?;
-                } else {
-                    fs::remove_file(entry.path())?;
-                }
-            }
-        }
-    }
-    Ok(())
-}
-
-fn write_if_changed(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    if fs::read(path).is_ok_and(|old| old == bytes) {
-        return Ok(());
-    }
-    fs::write(path, bytes)
-}
-
-/// El número de pruebas de las tablas oficiales de un crate (`cargo test -- --list`).
-fn official_total(root: &Path, crate_name: &str, tables: &[String]) -> Result<usize, String> {
-    let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-    cmd.current_dir(root).args(["test", "-q", "-p", crate_name]);
-    for t in tables {
-        cmd.args(["--test", t]);
-    }
-    let out = cmd
-        .args(["--", "--list"])
-        .output()
-        .map_err(|e| format!("no se pudo ejecutar cargo: {e}"))?;
-    if !out.status.success() {
-        return Err(format!(
-            "las pruebas oficiales de {crate_name} no compilan:\n{}",
-            String::from_utf8_lossy(&out.stderr)
-        ));
-    }
-    Ok(String::from_utf8_lossy(&out.stdout)
-        .lines()
-        .filter(|l| l.ends_with(": test"))
-        .count())
-}
-
-/// Compila, en una sola llamada a cargo, las tablas de todas las prácticas
-/// (así cargo aprovecha los dos núcleos); sigue aunque una práctica no
-/// compile. Devuelve cada ejecutable con el crate al que pertenece y la
-/// salida de errores del compilador.
-fn build_tables(
-    workshop: &Path,
-    target: &Path,
-    graded: &[(&str, &str, Vec<String>)],
-) -> Result<(Vec<(String, PathBuf)>, String), String> {
-    let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-    cmd.current_dir(workshop).args([
-        "build",
-        "--keep-going",
-        "--message-format=json-render-diagnostics",
-    ]);
-    for (crate_name, _, tables) in graded {
-        cmd.args(["-p", crate_name]);
-        for t in tables {
-            cmd.args(["--test", t]);
-        }
-    }
-    cmd.env("CARGO_TARGET_DIR", target)
-        .env("CARGO_INCREMENTAL", "0")
-        // Sin información de depuración: compila más rápido y no cambia los resultados.
-        .env("CARGO_PROFILE_DEV_DEBUG", "0")
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped());
-    let (stdout, stderr) = run_with_limit(cmd, BUILD_TIME_LIMIT)?;
-    let mut executables = Vec::new();
-    for line in stdout.lines() {
-        if !line.contains("\"reason\":\"compiler-artifact\"") {
-            continue;
-        }
-        let Some(exe) = json_string(line, "\"executable\":\"") else {
-            continue;
-        };
-        let package = json_string(line, "\"package_id\":\"").unwrap_or_default();
-        if let Some((crate_name, _, _)) = graded
-            .iter()
-            .find(|(c, _, _)| package.contains(&format!("/{c}#")))
-        {
-            executables.push((crate_name.to_string(), PathBuf::from(exe)));
-        }
-    }
-    Ok((executables, stderr))
-}
-
-/// El texto de un campo de cadena de una línea JSON de cargo.
-fn json_string(line: &str, key: &str) -> Option<String> {
-    let start = line.find(key)? + key.len();
-    let mut out = String::new();
-    let mut chars = line[start..].chars();
-    while let Some(c) = chars.next() {
-        match c {
-            '"' => return Some(out),
-            '\\' => match chars.next()? {
-                'n' => out.push('\n'),
-                't' => out.push('\t'),
-                other => out.push(other),
-            },
-            c => out.push(c),
-        }
-    }
-    None
-}
-
-/// Ejecuta las tablas ya compiladas de un crate y cuenta.
-fn run_tables(
-    crate_dir: &Path,
-    crate_name: &str,
-    executables: &[(String, PathBuf)],
-    log: &str,
-) -> Score {
-    let mine: Vec<&PathBuf> = executables
-        .iter()
-        .filter(|(c, _)| c == crate_name)
-        .map(|(_, e)| e)
-        .collect();
-    if mine.is_empty() {
-        // No compiló: el primer error del compilador, con su lugar.
-        let mut lines = log.lines().skip_while(|l| !l.starts_with("error"));
-        let first = lines.next().unwrap_or("sin resultados de pruebas");
-        let place = lines
-            .find(|l| l.trim_start().starts_with("-->"))
-            .map(|l| format!(" ({})", l.trim_start().trim_start_matches("--> ")))
-            .unwrap_or_default();
-        return Score {
-            problem: Some(format!("no compila: {first}{place}")),
-            ..Score::default()
-        };
-    }
-    let mut output = String::new();
-    for exe in mine {
-        let mut cmd = Command::new(exe);
-        cmd.current_dir(crate_dir)
-            .env("INSTA_UPDATE", "no")
-            .env("CI", "true")
-            .env("RUST_BACKTRACE", "0")
-            .env("CARGO_MANIFEST_DIR", crate_dir)
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped());
-        match run_with_limit(cmd, TIME_LIMIT) {
-            Ok((out, err)) => {
-                output.push_str(&out);
-                output.push_str(&err);
-            }
-            Err(problem) => {
-                return Score {
-                    problem: Some(problem),
-                    ..Score::default()
-                };
-            }
-        }
-    }
-    parse(&output)
-}
-
-/// Ejecuta con límite de tiempo; devuelve stdout y stderr.
-fn run_with_limit(mut cmd: Command, limit: Duration) -> Result<(String, String), String> {
-    let mut child = cmd
-        .spawn()
-        .map_err(|e| format!("no se pudo ejecutar {:?}: {e}", cmd.get_program()))?;
-    let out = child.stdout.take();
-    let err = child.stderr.take();
-    let read_out = std::thread::spawn(move || read_all(out));
-    let read_err = std::thread::spawn(move || read_all(err));
-    let start = Instant::now();
-    loop {
-        match child.try_wait() {
-            Ok(Some(_)) => break,
-            Ok(None) if start.elapsed() > limit => {
-                let _ = child.kill();
-                let _ = child.wait();
-                return Err(format!(
-                    "se pasó de {} s (¿un ciclo infinito?)",
-                    TIME_LIMIT.as_secs()
-                ));
-            }
-            Ok(None) => std::thread::sleep(Duration::from_millis(50)),
-            Err(e) => return Err(e.to_string()),
-        }
-    }
-    Ok((
-        read_out.join().unwrap_or_default(),
-        read_err.join().unwrap_or_default(),
-    ))
-}
-
-fn read_all(stream: Option<impl std::io::Read>) -> String {
-    let mut s = String::new();
-    if let Some(mut r) = stream {
-        let _ = r.read_to_string(&mut s);
-    }
-    s
-}
-
-/// Lee la salida de `cargo test`: `test nombre ... ok|FAILED` y los mensajes
-/// de las pruebas fallidas.
-fn parse(output: &str) -> Score {
-    let mut score = Score::default();
-    let mut failed = Vec::new();
-    for line in output.lines() {
-        if let Some(rest) = line.strip_prefix("test ") {
-            if let Some(name) = rest.strip_suffix(" ... ok") {
-                score.passed += 1;
-                score.total += 1;
-                score.passing.push(name.to_string());
-            } else if let Some(name) = rest.strip_suffix(" ... FAILED") {
-                score.total += 1;
-                failed.push(name.to_string());
-            }
-        }
-    }
-    if let Some(first) = failed.first() {
-        let header = format!("---- {first} stdout ----");
-        let message = output
-            .split_once(&header)
-            .map(|(_, after)| {
-                after
-                    .lines()
-                    .skip_while(|l| !l.contains("panicked at"))
-                    .skip(1)
-                    .take_while(|l| !l.trim().is_empty() && !l.starts_with("note:"))
-                    .take(4)
-                    .map(str::trim)
-                    .collect::<Vec<_>>()
-                    .join(" | ")
-            })
-            .unwrap_or_default();
-        score.first_failure = Some((first.clone(), message));
-    }
-    score
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn parse_counts_and_keeps_the_first_failure() {
-        let out = "running 3 tests\ntest a ... ok\ntest b ... FAILED\ntest c ... FAILED\n\nfailures:\n\n---- b stdout ----\n\nthread 'b' panicked at tests/x.rs:3:5:\nassertion `left == right` failed\n  left: 1\n right: 2\nnote: run with `RUST_BACKTRACE=1`\n";
-        let s = parse(out);
-        assert_eq!((s.passed, s.total), (1, 3));
-        let (name, msg) = s.first_failure.unwrap();
-        assert_eq!(name, "b");
-        assert!(msg.contains("left: 1") && msg.contains("right: 2"), "{msg}");
-    }
+    defects
 }

@@ -2,8 +2,10 @@
 //!
 //! - `cargo xtask esqueleto DIR [--desde N] [--sin-resueltas]`: el taller del
 //!   estudiante, con las regiones marcadas de cada práctica vacías.
-//! - `cargo xtask calificar DIR [--csv ARCHIVO]`: califica un taller (o una
-//!   carpeta de talleres) con las pruebas oficiales de este repositorio.
+//! - `cargo xtask calificar DIR [--csv ARCHIVO] [--desde N] [--memoria MiB]
+//!   [--aislado]`: califica un taller (o una carpeta de talleres) con las
+//!   pruebas oficiales de este repositorio.
+//! - `cargo xtask verificar`: la comprobación de la integración continua.
 //! - `cargo xtask rendimiento`: el Apéndice 2 (tiempos con 1 hilo y con todos).
 //! - `cargo xtask libro`: copia las imágenes de referencia a la galería del libro.
 //! - `cargo xtask grafica [OPCIONES]`: la gráfica error contra tiempo del libro
@@ -42,13 +44,20 @@ Uso:
                          las anteriores quedan resueltas
       --sin-resueltas    no copia las prácticas resueltas: el taller las usa
                          desde este repositorio
-  cargo xtask calificar DIR [--csv ARCHIVO]
+  cargo xtask calificar DIR [--csv ARCHIVO] [--desde PRÁCTICA] [--memoria MiB] [--aislado]
       Califica el taller DIR (o cada taller dentro de la carpeta DIR) con las
       pruebas oficiales de este repositorio y muestra una tabla por práctica.
+      Cada prueba oficial vale un punto y cuenta sólo si el arnés de pruebas la
+      aprueba; una práctica que no compila no arrastra a las siguientes.
       --csv ARCHIVO      escribe además un renglón por estudiante
+      --desde PRÁCTICA   no califica las anteriores (se toman de este repositorio)
+      --memoria MiB      memoria de cada proceso de prueba (2048; 0: sin límite)
+      --aislado          ejecuta las pruebas con bubblewrap (bwrap): sin red y
+                         sin escribir fuera de un /tmp propio (recomendado)
   cargo xtask verificar
-      Para la integración continua: la solución aprueba el 100 % de cada tabla y,
-      para cada práctica N, el esqueleto --desde N reprueba toda su tabla.
+      Para la integración continua: la solución aprueba el 100 % de cada tabla,
+      para cada práctica N el esqueleto --desde N reprueba toda su tabla, un
+      taller tramposo saca 0 y una práctica rota no arrastra a la siguiente.
   cargo xtask rendimiento [--repeticiones K]
       El Apéndice 2: renderiza sus dos escenas y la del Proyecto II con 1 hilo y
       con todos, y escribe la tabla de tiempos en docs/libro/rendimiento-datos.md.
@@ -65,7 +74,7 @@ fn main() -> ExitCode {
         Some("esqueleto") => esqueleto(&args[1..]),
         Some("calificar") => grade::calificar(&args[1..]),
         Some("libro") => libro(),
-        Some("verificar") => verificar(),
+        Some("verificar") => grade::verificar(),
         Some("grafica") => grafica(&args[1..]),
         Some("rendimiento") => bench::rendimiento(&args[1..]),
         Some("-h" | "--help") | None => {
@@ -268,32 +277,4 @@ fn grafica(args: &[String]) -> Result<(), String> {
     } else {
         Err(format!("grafica terminó con {status}"))
     }
-}
-
-/// La solución aprueba todo; cada tabla reprueba entera en su esqueleto.
-fn verificar() -> Result<(), String> {
-    let root = root();
-    let args = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
-    grade::calificar(&args(&[&root.display().to_string(), "--esperar", "100"]))?;
-    let base = root.join("target/verificar");
-    for (crate_name, _) in PRACTICAS {
-        let has_anchors = rust_files(&root.join(crate_name).join("src"))
-            .map_err(|e| e.to_string())?
-            .iter()
-            .any(|f| fs::read_to_string(f).is_ok_and(|t| t.contains("// ANCHOR: ")));
-        if !has_anchors {
-            continue;
-        }
-        let dir = base.join(format!("desde-{crate_name}"));
-        if dir.exists() {
-            fs::remove_dir_all(&dir).map_err(|e| e.to_string())?;
-        }
-        let dir_text = dir.display().to_string();
-        esqueleto(&args(&[&dir_text, "--desde", crate_name]))?;
-        grade::calificar(&args(&[&dir_text, "--esperar", "0", "--solo", crate_name]))?;
-    }
-    println!(
-        "\nverificación completa: la solución aprueba todo y cada esqueleto reprueba su tabla"
-    );
-    Ok(())
 }
