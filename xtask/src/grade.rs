@@ -253,7 +253,7 @@ impl Ctx<'_> {
         // Las prácticas con el src/ de la solución, y por qué no se califican.
         let mut replaced: Vec<(&'static str, String)> = missing
             .iter()
-            .map(|c| (*c, format!("falta {c}/src en la entrega")))
+            .map(|c| (*c, format!("falta {c}/src/lib.rs en la entrega")))
             .collect();
         let mut scores: Vec<Option<Score>> = vec![None; self.graded.len()];
         while scores.iter().any(Option::is_none) {
@@ -331,11 +331,25 @@ impl Ctx<'_> {
                     }
                     None if changed => {}
                     None => {
-                        return Err(format!(
-                            "las pruebas de {crate_name} no se compilaron, sin un error del \
-                             compilador:\n{}",
-                            build.failure.as_deref().unwrap_or("(cargo no dijo nada)")
-                        ));
+                        // Cargo falló sin un error del compilador: la culpa es del
+                        // crate que nombra su mensaje, si es del estudiante.
+                        let failure = build.failure.as_deref().unwrap_or("(cargo no dijo nada)");
+                        let culprit = PRACTICAS[self.desde..]
+                            .iter()
+                            .map(|(c, _)| *c)
+                            .filter(|c| !replaced.iter().any(|(r, _)| r == c))
+                            .find(|c| failure.contains(&format!("/{c}/")));
+                        let Some(culprit) = culprit else {
+                            return Err(format!(
+                                "las pruebas de {crate_name} no se compilaron, sin un error del \
+                                 compilador:\n{failure}"
+                            ));
+                        };
+                        let last = failure.lines().rfind(|l| l.starts_with("error"));
+                        let why = format!("no compila: {}", last.unwrap_or("cargo falló"));
+                        replaced.push((culprit, why));
+                        workshop::use_solution(self.root, self.workshop, culprit)?;
+                        changed = true;
                     }
                 }
             }

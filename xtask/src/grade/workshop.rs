@@ -31,8 +31,8 @@ pub fn has_anchors(root: &Path, crate_name: &str) -> bool {
 /// así cargo sólo recompila los crates en los que dos estudiantes difieren; lo
 /// que sobra (lo que dejó una prueba del estudiante anterior) se borra.
 ///
-/// Devuelve las prácticas cuyo `src/` falta en la entrega (se usan las de
-/// este repositorio para compilar las siguientes).
+/// Devuelve las prácticas cuyo `src/lib.rs` falta en la entrega (se usan
+/// las de este repositorio para compilar las siguientes).
 pub fn prepare(
     root: &Path,
     student: &Path,
@@ -51,7 +51,7 @@ pub fn prepare(
         let theirs = student.join(crate_name).join("src");
         let from = if given(crate_name) || !has_anchors(root, crate_name) {
             root.join(crate_name).join("src")
-        } else if theirs.is_dir() {
+        } else if theirs.join("lib.rs").is_file() {
             theirs
         } else {
             missing.push(*crate_name);
