@@ -185,7 +185,7 @@ pub fn grade(opts: &Options) -> Result<(Vec<Graded>, Vec<Row>), String> {
         std::slice::from_ref(&target),
         &target.join("tmp"),
     )?;
-    let memory = match opts.limits.memory_mib {
+    let memory = match runner.limits.memory_mib {
         0 => "sin límite".to_string(),
         m => format!("{m} MiB por proceso"),
     };

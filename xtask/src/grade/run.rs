@@ -9,6 +9,7 @@
 //! de salida de un proceso que sólo corrió pruebas acreditadas.
 
 use std::io::Read;
+#[cfg(unix)]
 use std::os::unix::process::{CommandExt, ExitStatusExt};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitStatus, Stdio};
@@ -66,10 +67,12 @@ pub struct Runner {
 /// La salida de un proceso.
 #[derive(Debug, Default)]
 pub struct Output {
-    /// `None` si se pasó del tiempo y se mató.
+    /// `None` si se pasó del tiempo y se mató (o si no se pudo ejecutar).
     pub status: Option<ExitStatus>,
     pub stdout: String,
     pub stderr: String,
+    /// Si no se pudo ejecutar, por qué.
+    pub error: Option<String>,
 }
 
 impl Runner {
@@ -77,13 +80,20 @@ impl Runner {
     /// (además de un `/tmp` vacío) en la que las pruebas pueden escribir si
     /// están aisladas.
     pub fn new(
-        limits: Limits,
+        mut limits: Limits,
         isolated: bool,
         workshop: &Path,
         readable: &[PathBuf],
         writable: &Path,
     ) -> Result<Runner, String> {
         let jobs = jobs();
+        // El límite de memoria usa `ulimit -v` de sh, y --aislado, bubblewrap.
+        if !cfg!(unix) {
+            limits.memory_mib = 0;
+        }
+        if isolated && !cfg!(target_os = "linux") {
+            return Err("--aislado usa bubblewrap (bwrap), que sólo existe en Linux".into());
+        }
         let home = if isolated {
             "/tmp".to_string()
         } else {
@@ -125,6 +135,9 @@ impl Runner {
 
     /// Comprueba que el límite de memoria y, con `--aislado`, `bwrap` funcionan.
     fn probe(&self) -> Result<(), String> {
+        if self.limits.memory_mib == 0 && self.sandbox.is_none() {
+            return Ok(());
+        }
         let out = run_with_limit(
             self.command(Path::new("true"), Path::new("/"), &[]),
             Duration::from_secs(30),
@@ -152,32 +165,38 @@ impl Runner {
 
     /// `sh -c 'ulimit -v …; exec …' [bwrap …] exe args`.
     fn command(&self, exe: &Path, cwd: &Path, args: &[String]) -> Command {
-        let mut cmd = Command::new("sh");
-        if self.limits.memory_mib > 0 {
-            cmd.arg("-c")
-                .arg("ulimit -v \"$0\" && exec \"$@\"")
-                .arg((self.limits.memory_mib * 1024).to_string());
+        let mut cmd = if self.limits.memory_mib == 0 && self.sandbox.is_none() {
+            Command::new(exe)
         } else {
-            cmd.arg("-c").arg("exec \"$@\"").arg("sh");
-        }
-        if let Some(sandbox) = &self.sandbox {
-            cmd.arg("bwrap")
-                .args(sandbox)
-                .arg("--chdir")
-                .arg(cwd)
-                .arg("--");
-        }
-        cmd.arg(exe)
-            .args(args)
+            let mut cmd = Command::new("sh");
+            if self.limits.memory_mib > 0 {
+                cmd.arg("-c")
+                    .arg("ulimit -v \"$0\" && exec \"$@\"")
+                    .arg((self.limits.memory_mib * 1024).to_string());
+            } else {
+                cmd.arg("-c").arg("exec \"$@\"").arg("sh");
+            }
+            if let Some(sandbox) = &self.sandbox {
+                cmd.arg("bwrap")
+                    .args(sandbox)
+                    .arg("--chdir")
+                    .arg(cwd)
+                    .arg("--");
+            }
+            cmd.arg(exe);
+            cmd
+        };
+        cmd.args(args)
             .current_dir(cwd)
             .env_clear()
             .envs(self.env.iter().map(|(k, v)| (k, v)))
             .env("CARGO_MANIFEST_DIR", cwd)
             .stdin(Stdio::null())
             .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            // Su propio grupo de procesos: al pasarse de tiempo se mata entero.
-            .process_group(0);
+            .stderr(Stdio::piped());
+        // Su propio grupo de procesos: al pasarse de tiempo se mata entero.
+        #[cfg(unix)]
+        cmd.process_group(0);
         cmd
     }
 
@@ -326,8 +345,7 @@ impl Runner {
         ];
         args.extend(names.iter().cloned());
         run_with_limit(self.command(exe, cwd, &args), limit).unwrap_or_else(|e| Output {
-            status: Some(ExitStatus::from_raw(127 << 8)),
-            stderr: e,
+            error: Some(e),
             ..Output::default()
         })
     }
@@ -350,6 +368,9 @@ fn remaining(deadline: Instant) -> Duration {
 /// `Ok` si el proceso corrió las `k` pruebas y pasaron todas; si no, por qué
 /// (para una prueba sola, lo que dijo al fallar).
 fn judge(out: &Output, k: usize, limit: Duration) -> Result<(), String> {
+    if let Some(error) = &out.error {
+        return Err(error.clone());
+    }
     let Some(status) = out.status else {
         return Err(format!(
             "se pasó de {} s (¿un ciclo infinito?)",
@@ -363,7 +384,11 @@ fn judge(out: &Output, k: usize, limit: Duration) -> Result<(), String> {
     if out.stderr.contains("has overflowed its stack") {
         return Err("desbordó la pila (¿una recursión sin fin?)".into());
     }
-    match (status.code(), status.signal()) {
+    #[cfg(unix)]
+    let signal = status.signal();
+    #[cfg(not(unix))]
+    let signal: Option<i32> = None;
+    match (status.code(), signal) {
         (Some(0), _) if out.stdout.contains(&summary) => Ok(()),
         (Some(0), _) => Err(
             "el proceso terminó con 0 sin que el arnés de pruebas diera su resultado \
@@ -480,6 +505,7 @@ pub fn run_with_limit(mut cmd: Command, limit: Duration) -> Result<Output, Strin
                 // Todo el grupo: las pruebas pueden haber lanzado otros procesos.
                 // (Con `-s` y `--`: `kill -KILL -PID` de procps toma `-PID`
                 // por otra cosa y llega a matar todos los procesos.)
+                #[cfg(unix)]
                 let _ = Command::new("kill")
                     .args(["-s", "KILL", "--", &format!("-{}", child.id())])
                     .stderr(Stdio::null())
@@ -499,6 +525,7 @@ pub fn run_with_limit(mut cmd: Command, limit: Duration) -> Result<Output, Strin
         status,
         stdout: read_out.join().unwrap_or_default(),
         stderr: read_err.join().unwrap_or_default(),
+        error: None,
     })
 }
 
@@ -518,7 +545,7 @@ fn read_capped(stream: Option<impl Read>) -> String {
     String::from_utf8_lossy(&kept).into_owned()
 }
 
-#[cfg(test)]
+#[cfg(all(test, unix))]
 mod tests {
     use super::*;
     use std::sync::OnceLock;
