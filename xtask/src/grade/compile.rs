@@ -64,8 +64,13 @@ pub fn build(workshop: &Path, target_dir: &Path, tests: &[(&str, &str)]) -> Resu
     }
     cmd.env("CARGO_TARGET_DIR", target_dir)
         .env("CARGO_INCREMENTAL", "0")
-        // Sin información de depuración: compila más rápido y no cambia los resultados.
+        // Sin información de depuración ni optimizar los crates del cuaderno
+        // (las dependencias siguen con opt-level 3): cada estudiante recompila
+        // en la mitad de tiempo y las pruebas tardan un par de segundos más.
+        // Las pruebas no dependen de la optimización (Rust no reordena el punto
+        // flotante): `verificar` exige que la solución apruebe así todas.
         .env("CARGO_PROFILE_DEV_DEBUG", "0")
+        .env("CARGO_PROFILE_DEV_OPT_LEVEL", "0")
         .stdin(Stdio::null())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped());
