@@ -247,7 +247,8 @@ impl Ctx<'_> {
         for (c, _) in &PRACTICAS[self.desde..] {
             if !missing.contains(c) && workshop::has_anchors(self.root, c) {
                 let src = self.workshop.join(c).join("src");
-                warnings.extend(workshop::suspicious(&src, c));
+                let official = self.root.join(c).join("src");
+                warnings.extend(workshop::suspicious(&src, &official, c));
             }
         }
         // Las prácticas con el src/ de la solución, y por qué no se califican.

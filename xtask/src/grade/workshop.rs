@@ -142,9 +142,10 @@ fn write_if_changed(path: &Path, bytes: &[u8]) -> io::Result<()> {
 /// sólo se acredita si el arnés de pruebas termina bien, pero un
 /// `process::exit` o un `exec` (el proceso termina o se reemplaza a media
 /// prueba) o código traído de fuera de `src/` (`include!`, `#[path]`) o una
-/// macro exportada podrían aparentar otra cosa. El código de la solución no
-/// usa nada de esto.
-pub fn suspicious(src: &Path, crate_name: &str) -> Vec<String> {
+/// macro exportada podrían aparentar otra cosa. Sólo se nombran las líneas
+/// que no están tal cual en el mismo archivo de `official` (el `src/` de la
+/// solución).
+pub fn suspicious(src: &Path, official: &Path, crate_name: &str) -> Vec<String> {
     const WORDS: &[(&str, &str)] = &[
         ("exit", "termina el proceso"),
         ("abort", "termina el proceso"),
@@ -161,11 +162,14 @@ pub fn suspicious(src: &Path, crate_name: &str) -> Vec<String> {
         let Ok(text) = fs::read_to_string(&file) else {
             continue;
         };
-        let shown = file
-            .strip_prefix(src)
-            .map(|p| format!("{crate_name}/src/{}", p.display()))
-            .unwrap_or_else(|_| file.display().to_string());
+        let relative = file.strip_prefix(src).unwrap_or(&file);
+        let shown = format!("{crate_name}/src/{}", relative.display());
+        let theirs = fs::read_to_string(official.join(relative)).unwrap_or_default();
+        let known: Vec<&str> = theirs.lines().map(str::trim).collect();
         for (n, line) in text.lines().enumerate() {
+            if known.contains(&line.trim()) {
+                continue;
+            }
             let code = line.split("//").next().unwrap_or_default();
             let words: Vec<&str> = code
                 .split(|c: char| !(c.is_alphanumeric() || c == '_'))
@@ -277,22 +281,29 @@ mod tests {
     }
 
     #[test]
-    fn suspicious_code_is_named_and_the_solution_has_none() {
+    fn suspicious_code_is_named_unless_the_solution_has_it() {
         let dir = scratch("sospechoso");
+        let (src, official) = (dir.join("alumno"), dir.join("oficial"));
+        fs::create_dir_all(&src).unwrap();
+        fs::create_dir_all(&official).unwrap();
         fs::write(
-            dir.join("lib.rs"),
-            "use std::process;\n// exit en un comentario\npub fn f() { process::exit(0) }\n#[path = \"/x.rs\"] mod m;\n",
+            src.join("lib.rs"),
+            "use std::process;\n// exit en un comentario\npub fn f() { process::exit(0) }\n#[path = \"/x.rs\"] mod m;\n    #[macro_export]\n",
         )
         .unwrap();
-        let found = suspicious(&dir, "p");
+        fs::write(official.join("lib.rs"), "#[macro_export]\n").unwrap();
+        let found = suspicious(&src, &official, "p");
         assert_eq!(found.len(), 2, "{found:?}");
         assert!(found[0].starts_with("p/src/lib.rs:3: «exit»"), "{found:?}");
+        assert!(
+            found[1].starts_with("p/src/lib.rs:4: «#[path»"),
+            "{found:?}"
+        );
+        // La solución, comparada consigo misma, no tiene nada que revisar.
         let root = root();
         for (c, _) in PRACTICAS {
-            assert_eq!(
-                suspicious(&root.join(c).join("src"), c),
-                Vec::<String>::new()
-            );
+            let s = root.join(c).join("src");
+            assert_eq!(suspicious(&s, &s, c), Vec::<String>::new());
         }
     }
 }
