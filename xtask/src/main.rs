@@ -33,6 +33,8 @@ pub const PRACTICAS: &[(&str, &str)] = &[
     ("practica8-reflexion", "Práctica VIII"),
     ("practica9-oversampling", "Práctica IX"),
     ("proyecto2", "Proyecto II"),
+    ("tema1-mallas", "Tema 4.1"),
+    ("tema2-texturas", "Tema 4.2"),
 ];
 
 const USAGE: &str = "\
