@@ -1,0 +1,19 @@
+#![doc = include_str!("../README.md")]
+
+mod aabb;
+mod bvh;
+mod kdtree;
+mod octree;
+mod world;
+
+pub use aabb::Aabb;
+pub use bvh::Bvh;
+pub use kdtree::{KdNode, KdTree, distance2};
+pub use octree::{Octree, OctreeParams};
+pub use world::{
+    BVH_THRESHOLD, Primitive, Shape, Structure, StructuredWorld, bounded_count, primitives,
+};
+
+/// El tema anterior, por su nombre: `tema4_estructuras::tema1_mallas::Mesh`.
+pub use tema1_mallas;
+pub use tema1_mallas::*;

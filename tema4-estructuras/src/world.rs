@@ -1,0 +1,423 @@
+//! El mundo con una estructura de aceleración: lo que recorre el trazador.
+
+use tema1_mallas::{
+    Hit, Intersect, Material, MeshWorld, Object, Object3D, Plane, Ray, Sphere, Triangle,
+    TriangleHit, Vector3, World, watertight,
+};
+
+use crate::aabb::Aabb;
+use crate::bvh::Bvh;
+use crate::octree::{Octree, OctreeParams};
+
+/// Desde cuántas primitivas acotadas (esferas y triángulos) conviene la BVH
+/// en el programa final: el umbral que se lee en la gráfica del libro
+/// («Estructuras: tiempo contra primitivas»). Con menos, probar todas cuesta
+/// menos que recorrer un árbol.
+pub const BVH_THRESHOLD: usize = 16;
+
+/// Qué estructura usa un [`StructuredWorld`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Structure {
+    /// Ninguna: la fuerza bruta de [`MeshWorld`], tal cual.
+    None,
+    /// El octree de la tesis con esos umbrales.
+    Octree(OctreeParams),
+    /// La BVH con SAH por cubetas.
+    Bvh,
+}
+
+impl Structure {
+    /// La que elige el programa final para una escena con `primitives`
+    /// primitivas acotadas: ninguna para pocas (las cinco de la tesis), la
+    /// BVH desde [`BVH_THRESHOLD`].
+    pub fn for_count(primitives: usize) -> Structure {
+        if primitives >= BVH_THRESHOLD {
+            Structure::Bvh
+        } else {
+            Structure::None
+        }
+    }
+
+    /// Su nombre para las personas.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Structure::None => "fuerza bruta",
+            Structure::Octree(_) => "octree",
+            Structure::Bvh => "BVH",
+        }
+    }
+}
+
+/// La forma de una primitiva, con lo justo para intersectarla con la misma
+/// prueba que usa la fuerza bruta.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Shape {
+    /// Una esfera de la escena.
+    Sphere(Sphere),
+    /// Un plano de la escena (no tiene caja: se queda fuera del árbol).
+    Plane(Plane),
+    /// Un triángulo suelto (Möller–Trumbore, como [`Triangle::intersect`]).
+    Loose([Vector3; 3]),
+    /// Un triángulo de una malla (la prueba estanca, como [`tema1_mallas::Mesh::closest`]).
+    Mesh([Vector3; 3]),
+}
+
+/// Una primitiva y su lugar en el orden de la fuerza bruta: `key` es
+/// `objeto << 32 | triángulo` (el triángulo, dentro de una malla; 0 si no).
+/// Ante dos choques a la misma distancia gana la de `key` menor, como en la
+/// fuerza bruta, que prueba en ese orden y sólo acepta lo estrictamente más
+/// cercano.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Primitive {
+    /// La forma.
+    pub shape: Shape,
+    /// El orden de la fuerza bruta.
+    pub key: u64,
+}
+
+impl Primitive {
+    /// El índice del objeto en la escena (una malla es un objeto).
+    pub fn object(&self) -> usize {
+        (self.key >> 32) as usize
+    }
+
+    /// Su caja, un poco agrandada ([`Aabb::padded`]); la de un plano no es
+    /// finita.
+    pub fn bounds(&self) -> Aabb {
+        match self.shape {
+            Shape::Sphere(s) => {
+                let r = Vector3::new(s.radius, s.radius, s.radius);
+                Aabb {
+                    lo: s.center - r,
+                    hi: s.center + r,
+                }
+                .padded()
+            }
+            Shape::Plane(_) => Aabb::EMPTY,
+            Shape::Loose(v) | Shape::Mesh(v) => Aabb::of_points(&v).padded(),
+        }
+    }
+
+    /// La intersección con la prueba de la fuerza bruta: la distancia y, en
+    /// un triángulo, las coordenadas baricéntricas.
+    #[inline]
+    pub fn intersect(&self, ray: &Ray) -> Option<TriangleHit> {
+        let only_t = |t| TriangleHit { t, u: 0.0, v: 0.0 };
+        match self.shape {
+            Shape::Sphere(s) => Object::Sphere(s).intersect(ray).map(only_t),
+            Shape::Plane(p) => Object::Plane(p).intersect(ray).map(only_t),
+            Shape::Loose([v0, v1, v2]) => Triangle {
+                material: 0,
+                v0,
+                v1,
+                v2,
+                normal: Vector3::ZERO,
+            }
+            .moller_trumbore(ray),
+            Shape::Mesh([a, b, c]) => watertight(a, b, c, ray),
+        }
+    }
+}
+
+/// El siguiente número de punto flotante hacia +∞ (para `t ≥ 0` finito).
+fn next_up(t: f64) -> f64 {
+    if t.is_finite() && t >= 0.0 {
+        f64::from_bits(t.to_bits() + 1)
+    } else {
+        t
+    }
+}
+
+/// El mejor choque hasta ahora.
+struct Best {
+    t: f64,
+    key: u64,
+    hit: Option<TriangleHit>,
+}
+
+impl Best {
+    /// Prueba `p`: acepta lo más cercano y, a la misma distancia, lo que va
+    /// antes en el orden de la fuerza bruta. Devuelve la mejor distancia.
+    #[inline]
+    fn test(&mut self, p: &Primitive, ray: &Ray) -> f64 {
+        let distance = if p.key < self.key {
+            next_up(self.t)
+        } else {
+            self.t
+        };
+        let probe = Ray { distance, ..*ray };
+        if let Some(h) = p.intersect(&probe) {
+            self.t = h.t;
+            self.key = p.key;
+            self.hit = Some(h);
+        }
+        self.t
+    }
+}
+
+/// El árbol y sus primitivas.
+#[derive(Debug)]
+enum Tree {
+    Bvh(Bvh),
+    Octree(Octree),
+}
+
+#[derive(Debug)]
+struct Index {
+    /// Lo que no tiene caja finita (los planos, algo con coordenadas
+    /// infinitas): se prueba siempre, antes del árbol.
+    unbounded: Vec<Primitive>,
+    /// Lo que está en el árbol (en el orden de la BVH, si es una).
+    primitives: Vec<Primitive>,
+    tree: Tree,
+}
+
+/// Un [`MeshWorld`] con una estructura de aceleración: el mismo mundo (los
+/// mismos objetos, materiales y choques, la misma imagen), con menos
+/// pruebas por rayo.
+///
+/// Da exactamente el mismo choque más cercano que la fuerza bruta (la misma
+/// primitiva, la misma distancia, el mismo empate) y llama a `visit` en
+/// `for_each_blocker` con los mismos objetos, una vez cada uno (una malla es
+/// un objeto); sólo el orden de esas llamadas puede ser otro.
+#[derive(Debug)]
+pub struct StructuredWorld<'a> {
+    /// El mundo sin estructura: los objetos, y el que responde si la
+    /// estructura es [`Structure::None`].
+    pub brute: MeshWorld<'a>,
+    structure: Structure,
+    index: Option<Index>,
+}
+
+impl<'a> StructuredWorld<'a> {
+    /// El mundo `brute` con la estructura `structure`.
+    pub fn new(brute: MeshWorld<'a>, structure: Structure) -> StructuredWorld<'a> {
+        let index = match structure {
+            Structure::None => None,
+            Structure::Bvh | Structure::Octree(_) => Some(Self::index(&brute, structure)),
+        };
+        StructuredWorld {
+            brute,
+            structure,
+            index,
+        }
+    }
+
+    /// El mundo `brute` con la estructura que elige [`Structure::for_count`].
+    pub fn auto(brute: MeshWorld<'a>) -> StructuredWorld<'a> {
+        let structure = Structure::for_count(bounded_count(&brute));
+        StructuredWorld::new(brute, structure)
+    }
+
+    /// La estructura que usa.
+    pub fn structure(&self) -> Structure {
+        self.structure
+    }
+
+    /// Los bytes que ocupa la estructura (primitivas copiadas y árbol).
+    pub fn memory_bytes(&self) -> usize {
+        self.index.as_ref().map_or(0, |ix| {
+            let prims = (ix.primitives.len() + ix.unbounded.len()) * std::mem::size_of::<Primitive>();
+            prims
+                + match &ix.tree {
+                    Tree::Bvh(b) => b.memory_bytes(),
+                    Tree::Octree(o) => o.memory_bytes(),
+                }
+        })
+    }
+
+    fn index(brute: &MeshWorld<'_>, structure: Structure) -> Index {
+        let all = primitives(brute);
+        let (mut bounded, mut unbounded) = (Vec::with_capacity(all.len()), Vec::new());
+        let mut boxes = Vec::with_capacity(all.len());
+        for p in all {
+            let b = p.bounds();
+            if b.is_finite() {
+                bounded.push(p);
+                boxes.push(b);
+            } else if !matches!(p.shape, Shape::Mesh(_) | Shape::Loose(_)) || !b.is_empty() {
+                // Un triángulo sin ninguna coordenada que sea número nunca
+                // se toca; lo demás sin caja finita se prueba siempre.
+                unbounded.push(p);
+            }
+        }
+        let (primitives, tree) = match structure {
+            Structure::Octree(params) => (bounded, Tree::Octree(Octree::build(&boxes, params))),
+            _ => {
+                let bvh = Bvh::build(&boxes);
+                drop(boxes);
+                let ordered = bvh.order.iter().map(|&i| bounded[i as usize]).collect();
+                (ordered, Tree::Bvh(bvh))
+            }
+        };
+        Index {
+            unbounded,
+            primitives,
+            tree,
+        }
+    }
+
+    /// El material del objeto `object`.
+    fn material_of(&self, object: usize) -> usize {
+        let w = &self.brute;
+        let (n, t) = (w.base.objects.len(), w.triangles.len());
+        if object < n {
+            w.base.objects[object].material()
+        } else if object < n + t {
+            w.triangles[object - n].material
+        } else {
+            w.meshes[object - n - t].material
+        }
+    }
+
+    /// El choque del trazador a partir del mejor encontrado: el mismo
+    /// [`Hit`] que arma [`MeshWorld::closest_hit`].
+    fn hit(&self, ray: &Ray, key: u64, h: TriangleHit) -> Hit {
+        let w = &self.brute;
+        let object = (key >> 32) as usize;
+        let (n, t) = (w.base.objects.len(), w.triangles.len());
+        let point = ray.point_at(h.t);
+        if object < n {
+            let o = &w.base.objects[object];
+            Hit::new(h.t, point, o.get_normal(point), object, o.material())
+        } else if object < n + t {
+            let tr = &w.triangles[object - n];
+            Hit::new(h.t, point, tr.get_normal(point), object, tr.material)
+        } else {
+            let mesh = &w.meshes[object - n - t];
+            mesh.hit(ray, key as u32 as usize, h, object)
+        }
+    }
+}
+
+/// Cuántas primitivas acotadas (esferas, triángulos sueltos y de mallas)
+/// tiene el mundo.
+pub fn bounded_count(w: &MeshWorld<'_>) -> usize {
+    let spheres = w
+        .base
+        .objects
+        .iter()
+        .filter(|o| matches!(o, Object::Sphere(_)))
+        .count();
+    spheres + w.triangles.len() + w.meshes.iter().map(|m| m.triangles.len()).sum::<usize>()
+}
+
+/// Todas las primitivas del mundo, en el orden de la fuerza bruta.
+pub fn primitives(w: &MeshWorld<'_>) -> Vec<Primitive> {
+    let mut out = Vec::new();
+    for (i, o) in w.base.objects.iter().enumerate() {
+        let shape = match *o {
+            Object::Sphere(s) => Shape::Sphere(s),
+            Object::Plane(p) => Shape::Plane(p),
+        };
+        out.push(Primitive {
+            shape,
+            key: (i as u64) << 32,
+        });
+    }
+    let first = w.base.objects.len();
+    for (i, t) in w.triangles.iter().enumerate() {
+        out.push(Primitive {
+            shape: Shape::Loose([t.v0, t.v1, t.v2]),
+            key: ((first + i) as u64) << 32,
+        });
+    }
+    let first = first + w.triangles.len();
+    for (m, mesh) in w.meshes.iter().enumerate() {
+        let object = ((first + m) as u64) << 32;
+        for i in 0..mesh.triangles.len() {
+            out.push(Primitive {
+                shape: Shape::Mesh(mesh.vertices(i)),
+                key: object | i as u64,
+            });
+        }
+    }
+    out
+}
+
+/// Las mallas que ya bloquearon un rayo de sombra (casi siempre ninguna o
+/// una: sin memoria dinámica hasta la quinta).
+#[derive(Default)]
+struct Seen {
+    first: [usize; 4],
+    count: usize,
+    more: Vec<usize>,
+}
+
+impl Seen {
+    /// `true` si `object` no estaba.
+    fn insert(&mut self, object: usize) -> bool {
+        if self.first[..self.count.min(4)].contains(&object) || self.more.contains(&object) {
+            return false;
+        }
+        if self.count < 4 {
+            self.first[self.count] = object;
+        } else {
+            self.more.push(object);
+        }
+        self.count += 1;
+        true
+    }
+}
+
+impl World for StructuredWorld<'_> {
+    fn materials(&self) -> &[Material] {
+        self.brute.materials()
+    }
+
+    fn material_at(&self, hit: &Hit) -> Material {
+        self.brute.material_at(hit)
+    }
+
+    fn closest_hit(&self, ray: &mut Ray) -> Option<Hit> {
+        let Some(ix) = &self.index else {
+            return self.brute.closest_hit(ray);
+        };
+        let mut best = Best {
+            t: ray.distance,
+            key: 0,
+            hit: None,
+        };
+        let r: &Ray = ray;
+        for p in &ix.unbounded {
+            best.test(p, r);
+        }
+        let prims = &ix.primitives;
+        match &ix.tree {
+            Tree::Bvh(b) => b.closest(r, best.t, |i| best.test(&prims[i], r)),
+            Tree::Octree(o) => o.closest(r, best.t, |i| best.test(&prims[i], r)),
+        }
+        let h = best.hit?;
+        let hit = self.hit(ray, best.key, h);
+        ray.distance = h.t;
+        ray.object = Some(hit.object);
+        Some(hit)
+    }
+
+    fn for_each_blocker(&self, ray: &Ray, visit: &mut dyn FnMut(usize) -> bool) {
+        let Some(ix) = &self.index else {
+            return self.brute.for_each_blocker(ray, visit);
+        };
+        let mut seen = Seen::default();
+        let mut check = |p: &Primitive| {
+            if p.intersect(ray).is_none() {
+                return true;
+            }
+            // Una malla es un objeto: su material cuenta una vez.
+            if matches!(p.shape, Shape::Mesh(_)) && !seen.insert(p.object()) {
+                return true;
+            }
+            visit(self.material_of(p.object()))
+        };
+        for p in &ix.unbounded {
+            if !check(p) {
+                return;
+            }
+        }
+        let prims = &ix.primitives;
+        match &ix.tree {
+            Tree::Bvh(b) => b.any(ray, |i| check(&prims[i])),
+            Tree::Octree(o) => o.any(ray, |i| check(&prims[i])),
+        }
+    }
+}
