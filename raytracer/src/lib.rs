@@ -5,17 +5,26 @@ use std::ops::Range;
 /// Todo lo anterior, por su nombre: `raytracer::tema1_mallas::Mesh`.
 pub use tema1_mallas;
 pub use tema1_mallas::*;
+/// Las estructuras de datos del tema 4.4: `raytracer::tema4_estructuras::Bvh`.
+pub use tema4_estructuras;
+pub use tema4_estructuras::{Structure, StructuredWorld};
 
 /// La escena que lee el programa final: la del último tema del cuaderno.
 pub type FinalScene = tema1_mallas::Scene;
 
 /// El mundo que recorre el programa final para una escena: esferas, planos,
-/// triángulos y mallas, como [`World`].
-pub type FinalWorld<'a> = MeshWorld<'a>;
+/// triángulos y mallas, como [`World`], con la estructura de datos que
+/// conviene a la escena (tema 4.4).
+pub type FinalWorld<'a> = StructuredWorld<'a>;
 
-/// El mundo de `scene` (ver [`FinalWorld`]).
+/// El mundo de `scene` (ver [`FinalWorld`]): sin estructura si tiene pocas
+/// primitivas acotadas (las cinco de la tesis se prueban todas), con una BVH
+/// desde [`tema4_estructuras::BVH_THRESHOLD`] (una malla, muchas esferas).
+/// Los planos, que no tienen caja, se prueban siempre, fuera del árbol. La
+/// estructura no cambia la imagen: da exactamente los choques de la fuerza
+/// bruta.
 pub fn world(scene: &FinalScene) -> FinalWorld<'_> {
-    MeshWorld::new(scene)
+    StructuredWorld::auto(MeshWorld::new(scene))
 }
 
 /// El trazador completo del programa final sobre `world`: Whitted con

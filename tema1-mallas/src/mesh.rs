@@ -134,11 +134,14 @@ impl Mesh {
             (ray.origin.z, ray.direction.z, lo.z, hi.z),
         ] {
             let inv = 1.0 / d;
-            let (mut a, mut b) = ((l - o) * inv, (h - o) * inv);
-            if a > b {
-                std::mem::swap(&mut a, &mut b);
-            }
-            // NaN (0·∞, un rayo paralelo justo en la cara) no descarta nada.
+            // Cuál cara es la de entrada lo dice el signo de `inv` (−0 da
+            // −∞): así un NaN (0·∞, un rayo paralelo justo en la cara) queda
+            // en una comparación que no descarta nada. (Ordenar `a` y `b`
+            // después de calcularlos dejaba pasar el NaN al lado que sí
+            // descarta: un rayo paralelo a una caja plana, justo en su borde,
+            // no tocaba un vértice que la prueba estanca sí toca.)
+            let (l, h) = if inv < 0.0 { (h, l) } else { (l, h) };
+            let (a, b) = ((l - o) * inv, (h - o) * inv);
             near = if a > near { a } else { near };
             far = if b < far { b } else { far };
             if near > far {
