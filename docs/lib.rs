@@ -24,6 +24,9 @@ pub mod docentes {}
 #[doc = include_str!("libro/muestreo.md")]
 pub mod muestreo {}
 
+#[doc = include_str!("libro/estructuras.md")]
+pub mod estructuras {}
+
 /// El capítulo «Estabilidad numérica»: una página por riesgo.
 pub mod estabilidad {
     #[doc = include_str!("libro/estabilidad/introduccion.md")]

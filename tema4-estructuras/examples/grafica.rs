@@ -18,8 +18,8 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use tema4_estructuras::{
-    Mesh, MeshWorld, Object, OctreeParams, Placement, Ray, Scene, Sphere, Structure,
-    StructuredWorld, Vector3, World, bounded_count, load_obj, parse_scene, practica4,
+    Mesh, MeshWorld, Object, Placement, Ray, Scene, Sphere, Structure, StructuredWorld, Vector3,
+    World, bounded_count, load_obj, parse_scene, practica4,
 };
 
 /// Rayos por escena: una rejilla de `SIDE × SIDE` desde la cámara.
@@ -38,7 +38,9 @@ struct Row {
 /// alrededor de cada una, nueve de un tercio del radio, recursivamente.
 fn sphereflake(level: usize) -> Vec<Object> {
     fn grow(out: &mut Vec<Object>, c: Vector3, r: f64, up: Vector3, level: usize) {
-        out.push(Object::Sphere(Sphere::new(0, c, r).expect("radio positivo")));
+        out.push(Object::Sphere(
+            Sphere::new(0, c, r).expect("radio positivo"),
+        ));
         if level == 0 {
             return;
         }
@@ -60,7 +62,11 @@ fn sphereflake(level: usize) -> Vec<Object> {
 }
 
 fn basis(n: Vector3) -> (Vector3, Vector3) {
-    let t = if n.x.abs() < 0.9 { Vector3::X } else { Vector3::Y };
+    let t = if n.x.abs() < 0.9 {
+        Vector3::X
+    } else {
+        Vector3::Y
+    };
     let a = n.cross(t).normalize();
     (a, n.cross(a))
 }
@@ -69,7 +75,8 @@ fn unpack(path: &Path, work: &Path) -> PathBuf {
     if path.extension().is_some_and(|e| e == "gz") {
         let out = work.join(path.file_stem().expect("nombre"));
         if !out.exists() {
-            let file = std::fs::File::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            let file =
+                std::fs::File::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
             let mut text = Vec::new();
             flate2::read::GzDecoder::new(file)
                 .read_to_end(&mut text)
@@ -108,8 +115,10 @@ fn trace_rate(world: &dyn World, rays: &[Ray], budget: f64) -> f64 {
     let start = Instant::now();
     let mut n = 0;
     let mut hits = 0usize;
-    for ray in rays {
-        let mut r = *ray;
+    // En un orden que recorre toda la imagen (7919 es primo con 2¹⁶): una
+    // medición cortada por tiempo no ve sólo las filas de arriba.
+    for k in 0..rays.len() {
+        let mut r = rays[(k * 7919) % rays.len()];
         hits += usize::from(world.closest_hit(&mut r).is_some());
         n += 1;
         if n >= 16 && start.elapsed().as_secs_f64() > budget {
@@ -122,12 +131,15 @@ fn trace_rate(world: &dyn World, rays: &[Ray], budget: f64) -> f64 {
 
 fn measure(name: &str, brute: MeshWorld<'_>, rays: &[Ray], rows: &mut Vec<Row>) {
     let primitives = bounded_count(&brute);
-    let octree = OctreeParams::default();
-    for structure in [Structure::None, Structure::Octree(octree), Structure::Bvh] {
+    for structure in [Structure::None, Structure::Octree(None), Structure::Bvh] {
         let start = Instant::now();
         let world = StructuredWorld::new(brute, structure);
         let build_s = start.elapsed().as_secs_f64();
-        let budget = if structure == Structure::Bvh { 2.0 } else { 0.3 };
+        let budget = if structure == Structure::Bvh {
+            2.0
+        } else {
+            0.3
+        };
         let mrays = trace_rate(&world, rays, budget);
         let row = Row {
             scene: name.to_string(),
@@ -153,7 +165,9 @@ fn main() {
         "escenas/apendice2-1920x1200.txt",
     ] {
         let text = std::fs::read_to_string(root.join(scene)).expect("la escena existe");
-        let s = parse_scene::<Scene>(&text, scene).expect("escena válida").scene;
+        let s = parse_scene::<Scene>(&text, scene)
+            .expect("escena válida")
+            .scene;
         let cam = &s.camera;
         let rays: Vec<Ray> = (0..SIDE * SIDE)
             .map(|k| {
@@ -174,7 +188,12 @@ fn main() {
             triangles: &[],
             meshes: &[],
         };
-        measure(&format!("sphereflake nivel {level}"), world, &camera_rays(lo, hi), &mut rows);
+        measure(
+            &format!("sphereflake nivel {level}"),
+            world,
+            &camera_rays(lo, hi),
+            &mut rows,
+        );
     }
     let mut paths: Vec<PathBuf> = ["teapot.obj", "bunny.obj", "dragon_res4.obj"]
         .iter()
@@ -212,17 +231,24 @@ fn main() {
     println!("\nEscrito en {}", out.display());
 }
 
+/// Un panel: título, décadas mínima y máxima, y el valor que dibuja.
+type Panel = (&'static str, f64, f64, fn(&Row) -> f64);
+
 /// Dos paneles log-log contra las primitivas: rayos por segundo y tiempo de
 /// construcción, una serie por estructura.
 fn svg(rows: &[Row]) -> String {
     let (w, h, pad) = (900.0, 380.0, 60.0);
     let panel = (w - 3.0 * pad) / 2.0;
-    let series = [("fuerza bruta", "#c0392b"), ("octree", "#2980b9"), ("BVH", "#27ae60")];
+    let series = [
+        ("fuerza bruta", "#c0392b"),
+        ("octree", "#2980b9"),
+        ("BVH", "#27ae60"),
+    ];
     let x_of = |n: f64| pad + (n.max(1.0).log10() / 6.5) * panel;
     let mut s = format!(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
     );
-    let panels: [(&str, f64, f64, fn(&Row) -> f64); 2] = [
+    let panels: [Panel; 2] = [
         ("M rayos/s (un hilo)", -4.0, 2.0, |r| r.mrays),
         ("construcción (s)", -7.0, 1.0, |r| r.build_s),
     ];
@@ -278,7 +304,10 @@ fn svg(rows: &[Row]) -> String {
                 line.join(" ")
             );
             for (x, y) in pts {
-                let _ = writeln!(s, "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"3\" fill=\"{colour}\"/>");
+                let _ = writeln!(
+                    s,
+                    "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"3\" fill=\"{colour}\"/>"
+                );
             }
         }
     }

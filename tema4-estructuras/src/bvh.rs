@@ -252,7 +252,8 @@ impl Builder<'_> {
                 if acc == 0 || acc == n {
                     continue;
                 }
-                let cost = TRAVERSAL_COST + (box_acc.half_area() * acc as f64 + right_area[b + 1]) / area;
+                let cost =
+                    TRAVERSAL_COST + (box_acc.half_area() * acc as f64 + right_area[b + 1]) / area;
                 if cost.is_finite() && best.is_none_or(|(c, ..)| cost < c) {
                     best = Some((cost, k, b, lo, scale));
                 }

@@ -69,7 +69,11 @@ impl<const K: usize> KdTree<K> {
     /// a la línea de partición es menor que la del mejor punto hasta ahora.
     pub fn nearest(&self, query: [f64; K]) -> Option<[f64; K]> {
         let mut best: Option<([f64; K], f64)> = None;
-        self.nearest_in(Some(0).filter(|_| !self.nodes.is_empty()), &query, &mut best);
+        self.nearest_in(
+            Some(0).filter(|_| !self.nodes.is_empty()),
+            &query,
+            &mut best,
+        );
         best.map(|(p, _)| p)
     }
 
@@ -101,7 +105,11 @@ impl<const K: usize> KdTree<K> {
     /// lado de la partición.
     pub fn range(&self, lo: [f64; K], hi: [f64; K]) -> Vec<[f64; K]> {
         let mut found = Vec::new();
-        let mut stack: Vec<usize> = if self.nodes.is_empty() { vec![] } else { vec![0] };
+        let mut stack: Vec<usize> = if self.nodes.is_empty() {
+            vec![]
+        } else {
+            vec![0]
+        };
         while let Some(at) = stack.pop() {
             let n = &self.nodes[at];
             if (0..K).all(|k| lo[k] <= n.point[k] && n.point[k] <= hi[k]) {

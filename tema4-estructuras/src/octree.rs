@@ -31,6 +31,22 @@ impl Default for OctreeParams {
     }
 }
 
+impl OctreeParams {
+    /// Umbrales a la medida de unas cajas: 8 primitivas, 12 niveles y una
+    /// arista mínima del doble del tamaño medio de una primitiva. Sin esa
+    /// arista, los cubos hondos son más chicos que los triángulos y cada
+    /// triángulo se copia en decenas de hojas (con el dragón de 11 102
+    /// triángulos y 10 niveles, nueve referencias por triángulo).
+    pub fn for_boxes(boxes: &[Aabb]) -> OctreeParams {
+        let sizes: f64 = boxes.iter().map(|b| (b.hi - b.lo).max_abs()).sum();
+        OctreeParams {
+            min_primitives: 8,
+            max_depth: 12,
+            min_edge: 2.0 * sizes / boxes.len().max(1) as f64,
+        }
+    }
+}
+
 /// Un nodo: su cubo y, si es hoja, sus primitivas (`refs[start..start +
 /// count]`); si no, el índice del primero de sus ocho hijos (consecutivos).
 #[derive(Debug, Clone, Copy)]
@@ -111,7 +127,10 @@ impl Octree {
             let lists: Vec<(Aabb, Vec<u32>)> = cubes
                 .map(|c| {
                     let inside = items.iter().copied();
-                    (c, inside.filter(|&i| boxes[i as usize].overlaps(&c)).collect())
+                    (
+                        c,
+                        inside.filter(|&i| boxes[i as usize].overlaps(&c)).collect(),
+                    )
                 })
                 .collect();
             let copies: usize = lists.iter().map(|(_, l)| l.len()).sum();
@@ -191,15 +210,17 @@ impl Octree {
             }
             return;
         }
-        let mut hits: Vec<(f64, usize)> = (0..8)
-            .map(|k| node.children as usize + k)
-            .filter_map(|c| {
-                let entry = self.nodes[c].test_cube.entry(origin, inv, *best)?;
-                Some((entry, c))
-            })
-            .collect();
-        hits.sort_by(|a, b| a.0.total_cmp(&b.0));
-        for (entry, child) in hits {
+        let mut hits = [(0.0, 0); 8];
+        let mut n = 0;
+        for k in 0..8 {
+            let child = node.children as usize + k;
+            if let Some(entry) = self.nodes[child].test_cube.entry(origin, inv, *best) {
+                hits[n] = (entry, child);
+                n += 1;
+            }
+        }
+        hits[..n].sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+        for &(entry, child) in &hits[..n] {
             if entry > *best {
                 break;
             }
@@ -217,7 +238,11 @@ impl Octree {
         let mut stack = vec![0usize];
         while let Some(at) = stack.pop() {
             let node = &self.nodes[at];
-            if node.test_cube.entry(ray.origin, inv, ray.distance).is_none() {
+            if node
+                .test_cube
+                .entry(ray.origin, inv, ray.distance)
+                .is_none()
+            {
                 continue;
             }
             if node.children == 0 {
@@ -245,7 +270,9 @@ impl Octree {
 
     /// Los bytes que ocupa.
     pub fn memory_bytes(&self) -> usize {
-        self.nodes.len() * std::mem::size_of::<OctNode>() + self.refs.len() * 4 + self.stamps.len() * 8
+        self.nodes.len() * std::mem::size_of::<OctNode>()
+            + self.refs.len() * 4
+            + self.stamps.len() * 8
     }
 }
 

@@ -20,8 +20,9 @@ pub const BVH_THRESHOLD: usize = 16;
 pub enum Structure {
     /// Ninguna: la fuerza bruta de [`MeshWorld`], tal cual.
     None,
-    /// El octree de la tesis con esos umbrales.
-    Octree(OctreeParams),
+    /// El octree de la tesis con esos umbrales (`None`: los de
+    /// [`OctreeParams::for_boxes`], a la medida de la escena).
+    Octree(Option<OctreeParams>),
     /// La BVH con SAH por cubetas.
     Bvh,
 }
@@ -217,7 +218,8 @@ impl<'a> StructuredWorld<'a> {
     /// Los bytes que ocupa la estructura (primitivas copiadas y árbol).
     pub fn memory_bytes(&self) -> usize {
         self.index.as_ref().map_or(0, |ix| {
-            let prims = (ix.primitives.len() + ix.unbounded.len()) * std::mem::size_of::<Primitive>();
+            let prims =
+                (ix.primitives.len() + ix.unbounded.len()) * std::mem::size_of::<Primitive>();
             prims
                 + match &ix.tree {
                     Tree::Bvh(b) => b.memory_bytes(),
@@ -242,7 +244,10 @@ impl<'a> StructuredWorld<'a> {
             }
         }
         let (primitives, tree) = match structure {
-            Structure::Octree(params) => (bounded, Tree::Octree(Octree::build(&boxes, params))),
+            Structure::Octree(params) => {
+                let params = params.unwrap_or_else(|| OctreeParams::for_boxes(&boxes));
+                (bounded, Tree::Octree(Octree::build(&boxes, params)))
+            }
             _ => {
                 let bvh = Bvh::build(&boxes);
                 drop(boxes);

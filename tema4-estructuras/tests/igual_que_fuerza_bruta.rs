@@ -98,13 +98,14 @@ fn parts() -> impl Strategy<Value = Parts> {
 fn structures() -> Vec<Structure> {
     vec![
         Structure::Bvh,
-        Structure::Octree(OctreeParams::default()),
+        Structure::Octree(None),
         // Un octree profundo, de hojas chicas: muchas primitivas copiadas.
-        Structure::Octree(OctreeParams {
+        Structure::Octree(Some(OctreeParams {
             min_primitives: 1,
             max_depth: 6,
             min_edge: 0.0,
-        }),
+        })),
+        Structure::Octree(Some(OctreeParams::default())),
     ]
 }
 

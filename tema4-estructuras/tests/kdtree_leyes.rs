@@ -6,7 +6,10 @@ use tema4_estructuras::{KdTree, distance2};
 
 fn points<const K: usize>() -> impl Strategy<Value = Vec<[f64; K]>> {
     // Enteros chicos: muchos empates y puntos repetidos.
-    prop::collection::vec(prop::array::uniform::<_, K>((-6i32..=6).prop_map(f64::from)), 0..60)
+    prop::collection::vec(
+        prop::array::uniform::<_, K>((-6i32..=6).prop_map(f64::from)),
+        0..60,
+    )
 }
 
 proptest! {

@@ -2,12 +2,11 @@
 //! NaN) y el mundo da lo mismo que la fuerza bruta.
 
 use tema4_estructuras::{
-    Mesh, MeshWorld, Object, OctreeParams, Ray, Sphere, Structure, StructuredWorld, Vector3,
-    World, practica4,
+    Mesh, MeshWorld, Object, Ray, Sphere, Structure, StructuredWorld, Vector3, World, practica4,
 };
 
 fn all_structures() -> [Structure; 2] {
-    [Structure::Bvh, Structure::Octree(OctreeParams::default())]
+    [Structure::Bvh, Structure::Octree(None)]
 }
 
 /// Rayos desde varios puntos hacia el origen y en los ejes.
@@ -54,7 +53,11 @@ fn mesh(positions: Vec<Vector3>, triangles: Vec<[u32; 3]>) -> Mesh {
 #[test]
 fn mil_triangulos_en_el_mismo_lugar() {
     let p = vec![Vector3::ZERO, Vector3::X, Vector3::Y];
-    check("triángulos repetidos", &practica4::Scene::default(), &[mesh(p, vec![[0, 1, 2]; 1000])]);
+    check(
+        "triángulos repetidos",
+        &practica4::Scene::default(),
+        &[mesh(p, vec![[0, 1, 2]; 1000])],
+    );
 }
 
 #[test]
@@ -68,7 +71,12 @@ fn mil_esferas_con_el_mismo_centro() {
 
 #[test]
 fn triangulos_sin_area_y_puntos() {
-    let p = vec![Vector3::ZERO, Vector3::X, Vector3::new(2.0, 0.0, 0.0), Vector3::Y];
+    let p = vec![
+        Vector3::ZERO,
+        Vector3::X,
+        Vector3::new(2.0, 0.0, 0.0),
+        Vector3::Y,
+    ];
     let tris = vec![[0, 1, 2], [0, 0, 0], [1, 1, 3], [0, 1, 3], [2, 2, 2]];
     check("sin área", &practica4::Scene::default(), &[mesh(p, tris)]);
 }
@@ -86,7 +94,14 @@ fn coordenadas_enormes_infinitas_y_nan() {
         Vector3::new(1.0, 0.0, 1.0),
         Vector3::new(0.0, 1.0, 1.0),
     ];
-    let tris = vec![[0, 1, 2], [3, 5, 6], [4, 5, 6], [4, 4, 4], [5, 6, 7], [3, 3, 3]];
+    let tris = vec![
+        [0, 1, 2],
+        [3, 5, 6],
+        [4, 5, 6],
+        [4, 4, 4],
+        [5, 6, 7],
+        [3, 3, 3],
+    ];
     let mut base = practica4::Scene::default();
     base.objects = vec![
         Object::Sphere(Sphere::new(0, Vector3::new(big, big, big), big).unwrap()),
@@ -125,7 +140,11 @@ fn una_rejilla_de_cien_mil_triangulos_construye_y_acota_la_memoria() {
         // Primitivas copiadas (80 B) más árbol: lineal en el número de
         // triángulos (el octree, a lo sumo 8 referencias por primitiva).
         let per = world.memory_bytes() as f64 / count as f64;
-        assert!(per < 300.0, "{}: {per} bytes por triángulo", structure.name());
+        assert!(
+            per < 300.0,
+            "{}: {per} bytes por triángulo",
+            structure.name()
+        );
         let ray = Ray::new(Vector3::new(10.3, 20.7, 5.0), Vector3::new(0.1, 0.2, -1.0));
         let (mut a, mut b) = (ray, ray);
         assert_eq!(world.closest_hit(&mut b), brute.closest_hit(&mut a));
