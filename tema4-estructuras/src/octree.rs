@@ -169,7 +169,8 @@ impl Octree {
         self.stamps[i as usize].swap(ray_id, Ordering::Relaxed) != ray_id
     }
 
-    /// El más cercano: ver [`Octree::traverse`]. `test(i)` prueba la
+    /// El más cercano, de adelante hacia atrás con salida temprana (la región
+    /// `octree_traverse`). `test(i)` prueba la
     /// primitiva `i` y devuelve la distancia del mejor choque hasta ahora.
     pub fn closest(&self, ray: &Ray, best: f64, mut test: impl FnMut(usize) -> f64) {
         let id = self.next_ray();
