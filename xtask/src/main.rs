@@ -35,6 +35,7 @@ pub const PRACTICAS: &[(&str, &str)] = &[
     ("proyecto2", "Proyecto II"),
     ("tema1-mallas", "Tema 4.1"),
     ("tema2-texturas", "Tema 4.2"),
+    ("tema4-estructuras", "Tema 4.4"),
 ];
 
 const USAGE: &str = "\
