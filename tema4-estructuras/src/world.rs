@@ -378,6 +378,12 @@ impl World for StructuredWorld<'_> {
 
     fn closest_hit(&self, ray: &mut Ray) -> Option<Hit> {
         let Some(ix) = &self.index else {
+            // Sin estructura y sin triángulos (las escenas de la tesis): la
+            // escena de la Práctica IV directamente, sin las capas del
+            // capítulo 4 (el mismo resultado, ~10 % menos de instrucciones).
+            if self.brute.triangles.is_empty() && self.brute.meshes.is_empty() {
+                return self.brute.base.closest_hit(ray);
+            }
             return self.brute.closest_hit(ray);
         };
         let mut best = Best {
@@ -403,6 +409,9 @@ impl World for StructuredWorld<'_> {
 
     fn for_each_blocker(&self, ray: &Ray, visit: &mut dyn FnMut(usize) -> bool) {
         let Some(ix) = &self.index else {
+            if self.brute.triangles.is_empty() && self.brute.meshes.is_empty() {
+                return self.brute.base.for_each_blocker(ray, visit);
+            }
             return self.brute.for_each_blocker(ray, visit);
         };
         let mut seen = Seen::default();
