@@ -43,6 +43,8 @@ impl Color {
     /// calculado, y un error de cálculo menor que medio nivel mueve el canal
     /// a lo más un nivel (y sólo cerca de la frontera entre dos niveles).
     pub fn to_rgb8(self) -> [u8; 3] {
+        // `as u8` satura y convierte NaN en 0.
+        let channel = |v: f64| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
         [channel(self.r), channel(self.g), channel(self.b)]
     }
     // ANCHOR_END: to_rgb8
@@ -56,12 +58,6 @@ impl Color {
     pub fn max_channel(self) -> f64 {
         self.r.max(self.g).max(self.b)
     }
-}
-
-/// Un canal a 8 bits: recorte a [0, 1] y redondeo; NaN → 0.
-fn channel(v: f64) -> u8 {
-    // `as u8` satura y convierte NaN en 0.
-    (v.clamp(0.0, 1.0) * 255.0).round() as u8
 }
 
 // ANCHOR: operators

@@ -3,32 +3,42 @@
 
 /// Reemplaza el cuerpo de cada función dentro de las regiones
 /// `// ANCHOR: nombre` … `// ANCHOR_END: nombre` por un `todo!` que nombra la
-/// práctica y el paso. Devuelve el texto nuevo y cuántas funciones vació.
+/// práctica, la función y la región. Devuelve el texto nuevo y cuántas
+/// funciones vació.
 pub fn blank_regions(source: &str, practica: &str) -> (String, usize) {
     let mut out = String::with_capacity(source.len());
     let mut count = 0;
-    let mut rest = source;
-    while let Some(start) = rest.find("// ANCHOR: ") {
-        let name_end = rest[start..].find('\n').map_or(rest.len(), |i| start + i);
-        let name = rest[start + "// ANCHOR: ".len()..name_end]
+    let mut at = 0;
+    while let Some(found) = source[at..].find("// ANCHOR: ") {
+        let start = at + found;
+        let name_end = source[start..]
+            .find('\n')
+            .map_or(source.len(), |i| start + i);
+        let name = source[start + "// ANCHOR: ".len()..name_end]
             .trim()
             .to_string();
         let end_marker = format!("// ANCHOR_END: {name}");
-        let Some(end) = rest[name_end..].find(&end_marker).map(|i| name_end + i) else {
+        let Some(end) = source[name_end..].find(&end_marker).map(|i| name_end + i) else {
             break;
         };
-        out.push_str(&rest[..name_end]);
-        let (region, n) = blank_functions(&rest[name_end..end], practica, &name);
+        out.push_str(&source[at..name_end]);
+        let (region, n) = blank_functions(source, name_end..end, practica, &name);
         out.push_str(&region);
         count += n;
-        rest = &rest[end..];
+        at = end;
     }
-    out.push_str(rest);
+    out.push_str(&source[at..]);
     (out, count)
 }
 
-/// Vacía el cuerpo de cada `fn` de `code`.
-fn blank_functions(code: &str, practica: &str, step: &str) -> (String, usize) {
+/// Vacía el cuerpo de cada `fn` de `source[range]` (la región `step`).
+fn blank_functions(
+    source: &str,
+    range: std::ops::Range<usize>,
+    practica: &str,
+    step: &str,
+) -> (String, usize) {
+    let code = &source[range.clone()];
     let bytes = code.as_bytes();
     let mut out = String::new();
     let mut copied = 0;
@@ -48,9 +58,12 @@ fn blank_functions(code: &str, practica: &str, step: &str) -> (String, usize) {
             };
             let signature = &code[i..open];
             let indent = line_indent(code, i);
+            let function = function_name(source, range.start + i);
             let message = format!(
-                "{practica}: escribe «{step}» (sigue el pseudocódigo de la página de la práctica)"
-            );
+                "{practica}: escribe {function} (región «{step}»; sigue el pseudocódigo de la página de la práctica)"
+            )
+            .replace('\\', "\\\\")
+            .replace('"', "\\\"");
             let filler = if signature.contains("-> impl Iterator") {
                 format!(
                     "\n{indent}    #[allow(unreachable_code)]\n{indent}    {{\n{indent}        todo!(\"{message}\");\n{indent}        std::iter::empty()\n{indent}    }}\n{indent}"
@@ -69,6 +82,95 @@ fn blank_functions(code: &str, practica: &str, step: &str) -> (String, usize) {
     }
     out.push_str(&code[copied..]);
     (out, count)
+}
+
+/// El nombre de la función cuya firma empieza en `source[at..]` (en `fn`),
+/// como lo lee quien la busca: `` `Vector3::dot` `` para un método,
+/// `` `add` de `impl Add for Vector3` `` para el de un rasgo y
+/// `` `calculate_shadow` `` para una función libre.
+fn function_name(source: &str, at: usize) -> String {
+    let rest = source[at + 2..].trim_start();
+    let name: String = rest
+        .chars()
+        .take_while(|c| c.is_alphanumeric() || *c == '_')
+        .collect();
+    match enclosing_impl(source, at) {
+        None => format!("`{name}`"),
+        Some(header) => match header.split_once(" for ") {
+            Some((tr, ty)) => format!("`{name}` de `impl {} for {}`", tr.trim(), ty.trim()),
+            None => format!("`{}::{name}`", header.trim()),
+        },
+    }
+}
+
+/// El encabezado del bloque `impl` que contiene `at`, sin `impl`, sin sus
+/// parámetros genéricos ni su `where` (`Add for Vector3`,
+/// `Mul<f64> for Vector3`, `Raytracer for Whitted<'a, W>`), o `None` si `at`
+/// no está dentro de uno.
+fn enclosing_impl(source: &str, at: usize) -> Option<String> {
+    // Una pila con el texto que precede a cada llave abierta.
+    let b = source.as_bytes();
+    let mut stack: Vec<String> = Vec::new();
+    let mut header = String::new();
+    let mut i = 0;
+    while i < at {
+        if let Some(next) = skip_non_code(source, i) {
+            // Los comentarios no forman parte del encabezado; las cadenas sí
+            // (no cambian la cuenta de llaves).
+            if !source[i..].starts_with("//") && !source[i..].starts_with("/*") {
+                header.push_str(&source[i..next]);
+            }
+            i = next;
+            continue;
+        }
+        match b[i] {
+            b'{' => stack.push(std::mem::take(&mut header)),
+            b'}' => {
+                stack.pop();
+                header.clear();
+            }
+            b';' => header.clear(),
+            _ => {
+                let len = source[i..].chars().next().map_or(1, char::len_utf8);
+                header.push_str(&source[i..i + len]);
+                i += len;
+                continue;
+            }
+        }
+        i += 1;
+    }
+    let header = stack.iter().rev().find_map(|h| {
+        let h = h.split_whitespace().collect::<Vec<_>>().join(" ");
+        let h = h.trim_start_matches("unsafe ").to_string();
+        h.strip_prefix("impl")
+            .filter(|r| r.starts_with([' ', '<']))
+            .map(str::to_string)
+    })?;
+    let header = skip_generics(&header);
+    let header = header.split(" where ").next().unwrap_or_default();
+    Some(header.trim().to_string())
+}
+
+/// El texto sin los parámetros genéricos con que empieza (`<'a, W: World>`).
+fn skip_generics(text: &str) -> &str {
+    let text = text.trim_start();
+    if !text.starts_with('<') {
+        return text;
+    }
+    let mut depth = 0;
+    for (i, c) in text.char_indices() {
+        match c {
+            '<' => depth += 1,
+            '>' => {
+                depth -= 1;
+                if depth == 0 {
+                    return &text[i + 1..];
+                }
+            }
+            _ => {}
+        }
+    }
+    text
 }
 
 /// La sangría de la línea que contiene `at`.
@@ -195,18 +297,39 @@ mod tests {
         assert_eq!(n, 1);
         assert!(out.contains("fn keep() -> u8 { 1 }"));
         assert!(out.contains("fn also_keep() {}"));
-        assert!(out.contains("todo!(\"Práctica I: escribe «paso»"));
+        assert!(out.contains("todo!(\"Práctica I: escribe `f` (región «paso»;"));
         assert!(!out.contains("is_empty"));
         assert!(out.contains("/// doc { }"));
     }
 
     #[test]
     fn blanks_every_method_of_a_marked_impl() {
-        let src = "// ANCHOR: ops\nimpl Add for V {\n    type Output = V;\n    fn add(self, v: V) -> V {\n        V(self.0 + v.0)\n    }\n}\nimpl Neg for V {\n    type Output = V;\n    fn neg(self) -> V { V(-self.0) }\n}\n// ANCHOR_END: ops\n";
+        let src = "// ANCHOR: ops\nimpl Add<V> for V {\n    type Output = V;\n    fn add(self, v: V) -> V {\n        V(self.0 + v.0)\n    }\n}\nimpl Neg for V {\n    type Output = V;\n    fn neg(self) -> V { V(-self.0) }\n}\n// ANCHOR_END: ops\n";
         let (out, n) = blank_regions(src, "P");
         assert_eq!(n, 2);
         assert!(out.contains("type Output = V;"));
         assert!(!out.contains("self.0 + v.0"));
+        // Cada `todo!` nombra su función, no sólo la región.
+        assert!(
+            out.contains("escribe `add` de `impl Add<V> for V` (región «ops»;"),
+            "{out}"
+        );
+        assert!(
+            out.contains("escribe `neg` de `impl Neg for V` (región «ops»;"),
+            "{out}"
+        );
+    }
+
+    #[test]
+    fn methods_are_named_with_their_type_even_if_the_impl_starts_before_the_region() {
+        let src = "/// { doc }\nimpl<'a, W: World> Tracer<'a, W> where W: Sync {\n    fn keep(&self) {}\n    // ANCHOR: dot\n    pub fn dot(self) -> f64 {\n        { 1.0 }\n    }\n    // ANCHOR_END: dot\n}\n// ANCHOR: free\nfn shadow() -> f64 { 0.0 }\n// ANCHOR_END: free\n";
+        let (out, n) = blank_regions(src, "P");
+        assert_eq!(n, 2);
+        assert!(
+            out.contains("escribe `Tracer<'a, W>::dot` (región «dot»;"),
+            "{out}"
+        );
+        assert!(out.contains("escribe `shadow` (región «free»;"), "{out}");
     }
 
     #[test]
