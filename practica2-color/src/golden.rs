@@ -1,8 +1,21 @@
 //! Comparación con imágenes de referencia («golden images») para las pruebas.
+//!
+//! Cuando una imagen no coincide con su referencia, [`check_golden`] escribe
+//! dos PNG bajo la carpeta `target/` del espacio de trabajo, en
+//! `target/referencias-fallidas/`, con la misma ruta que la referencia:
+//! la imagen obtenida (`….obtenida.png`) y la diferencia
+//! (`….diferencia.png`), y el mensaje dice dónde. Por ejemplo, para
+//! `practica8-reflexion/tests/golden/figura-3.5.4.png`:
+//!
+//! ```text
+//! target/referencias-fallidas/practica8-reflexion/tests/golden/figura-3.5.4.obtenida.png
+//! target/referencias-fallidas/practica8-reflexion/tests/golden/figura-3.5.4.diferencia.png
+//! ```
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-use crate::Image;
+use crate::check::Show;
+use crate::{Color, Image};
 
 /// Cuánto difieren dos imágenes del mismo tamaño, a 8 bits por canal.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -15,6 +28,16 @@ pub struct Difference {
     pub total: usize,
 }
 
+/// La mayor diferencia, en niveles de 8 bits, entre los canales de dos colores.
+fn level_difference(a: Color, b: Color) -> u8 {
+    a.to_rgb8()
+        .iter()
+        .zip(b.to_rgb8())
+        .map(|(x, y)| x.abs_diff(y))
+        .max()
+        .unwrap_or(0)
+}
+
 impl Image {
     /// Compara a 8 bits con otra imagen del mismo tamaño (`None` si el tamaño difiere).
     pub fn difference(&self, other: &Image) -> Option<Difference> {
@@ -24,13 +47,7 @@ impl Image {
         let mut pixels = 0;
         let mut max_level = 0;
         for (a, b) in self.data.iter().zip(&other.data) {
-            let d = a
-                .to_rgb8()
-                .iter()
-                .zip(b.to_rgb8())
-                .map(|(x, y)| x.abs_diff(y))
-                .max()
-                .unwrap_or(0);
+            let d = level_difference(*a, *b);
             max_level = max_level.max(d);
             pixels += usize::from(d > 1);
         }
@@ -40,6 +57,34 @@ impl Image {
             total: self.data.len(),
         })
     }
+
+    /// La imagen de la diferencia con `reference` (del mismo tamaño): en rojo
+    /// los píxeles que difieren en más de un nivel (más claro cuanto más
+    /// difieren), y la referencia en gris oscuro en los demás, para ver
+    /// dónde están.
+    pub fn difference_image(&self, reference: &Image) -> Image {
+        let data = self
+            .data
+            .iter()
+            .zip(&reference.data)
+            .map(|(a, b)| {
+                let d = level_difference(*a, *b);
+                if d > 1 {
+                    Color::new(0.5 + f64::from(d) / 510.0, 0.0, 0.0)
+                } else {
+                    let [r, g, b] = b.to_rgb8();
+                    let luma = (0.299 * f64::from(r) + 0.587 * f64::from(g) + 0.114 * f64::from(b))
+                        / 255.0;
+                    Color::gray(0.3 * luma)
+                }
+            })
+            .collect();
+        Image {
+            width: self.width,
+            height: self.height,
+            data,
+        }
+    }
 }
 
 /// La tolerancia de las pruebas de imagen: como mucho esta fracción de los
@@ -47,40 +92,144 @@ impl Image {
 /// rayo roza una silueta y el último bit de una operación decide).
 pub const GOLDEN_TOLERANCE: f64 = 0.001;
 
+/// La carpeta donde se escriben las imágenes de una comparación fallida:
+/// `target/referencias-fallidas/` del espacio de trabajo (la carpeta de
+/// compilación de las pruebas; la temporal del sistema si no se encuentra).
+pub fn failure_dir() -> PathBuf {
+    // El ejecutable de una prueba vive en target/<perfil>/deps/.
+    std::env::current_exe()
+        .ok()
+        .and_then(|exe| {
+            let deps = exe.parent()?;
+            (deps.file_name()? == "deps").then_some(())?;
+            Some(deps.parent()?.parent()?.join("referencias-fallidas"))
+        })
+        .unwrap_or_else(|| std::env::temp_dir().join("referencias-fallidas"))
+}
+
+/// Dónde se guardan la imagen obtenida y la diferencia de la referencia
+/// `path`: la ruta de la referencia desde la carpeta del *crate* (la que
+/// contiene `tests/`), dentro de [`failure_dir`].
+pub fn failure_paths(path: &Path) -> (PathBuf, PathBuf) {
+    let parts: Vec<_> = path.components().collect();
+    let from = parts
+        .iter()
+        .rposition(|c| c.as_os_str() == "tests")
+        .map_or(parts.len().saturating_sub(1), |i| i.saturating_sub(1));
+    let mut relative: PathBuf = parts[from..].iter().collect();
+    relative.set_extension("");
+    let base = failure_dir().join(relative);
+    let with = |suffix: &str| {
+        let mut name = base.as_os_str().to_owned();
+        name.push(suffix);
+        PathBuf::from(name)
+    };
+    (with(".obtenida.png"), with(".diferencia.png"))
+}
+
+/// Escribe `image` como PNG en `path`, creando las carpetas.
+fn write_png(image: &Image, path: &Path) -> Result<(), String> {
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    let bytes = image.to_png()?;
+    std::fs::write(path, bytes).map_err(|e| format!("{}: {e}", path.display()))
+}
+
 /// Compara `image` con la referencia PNG `path`; un mensaje si no coinciden
-/// dentro de [`GOLDEN_TOLERANCE`].
+/// dentro de [`GOLDEN_TOLERANCE`]. Si no coinciden, escribe la imagen obtenida
+/// y la diferencia (ver [`failure_paths`]) y el mensaje dice dónde.
 ///
 /// Con la variable de entorno `ACTUALIZAR_REFERENCIAS=1`, en vez de comparar
 /// escribe la referencia (y hay que mirarla antes de confirmarla).
 pub fn check_golden(image: &Image, path: &Path) -> Result<(), String> {
     if std::env::var_os("ACTUALIZAR_REFERENCIAS").is_some_and(|v| v == "1") {
-        if let Some(dir) = path.parent() {
-            std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
-        }
-        return image.save(path).map_err(|e| e.to_string());
+        return write_png(image, path);
     }
     let golden = Image::load_png(path).map_err(|e| {
         format!("{e} (¿falta la referencia? genérala con ACTUALIZAR_REFERENCIAS=1)")
     })?;
-    let diff = image.difference(&golden).ok_or_else(|| {
-        format!(
-            "{}: la referencia mide {}×{} y la imagen {}×{}",
+    let (obtained, diff_path) = failure_paths(path);
+    let saved = |diff: Option<&Image>| {
+        let mut written = write_png(image, &obtained)
+            .map(|()| format!("; la imagen obtenida quedó en {}", obtained.display()));
+        if let (Ok(text), Some(diff)) = (&mut written, diff) {
+            match write_png(diff, &diff_path) {
+                Ok(()) => text.push_str(&format!(
+                    " y la diferencia (en rojo lo que cambia) en {}",
+                    diff_path.display()
+                )),
+                Err(e) => text.push_str(&format!(" (la diferencia no se pudo escribir: {e})")),
+            }
+        }
+        written.unwrap_or_else(|e| format!(" (la imagen obtenida no se pudo escribir: {e})"))
+    };
+    let Some(diff) = image.difference(&golden) else {
+        return Err(format!(
+            "{}: la referencia mide {}×{} y la imagen {}×{}{}",
             path.display(),
             golden.width,
             golden.height,
             image.width,
-            image.height
-        )
-    })?;
+            image.height,
+            saved(None)
+        ));
+    };
     let allowed = (diff.total as f64 * GOLDEN_TOLERANCE).floor() as usize;
     if diff.pixels > allowed {
         return Err(format!(
-            "{}: {} de {} píxeles difieren en más de 1 nivel (se permiten {allowed}); la mayor diferencia es {} niveles",
+            "{}: se esperaban a lo más {allowed} de {} píxeles con más de 1 nivel de diferencia, se obtuvieron {}; la mayor diferencia es de {} niveles{}",
             path.display(),
-            diff.pixels,
             diff.total,
-            diff.max_level
+            diff.pixels,
+            diff.max_level,
+            saved(Some(&image.difference_image(&golden)))
         ));
     }
     Ok(())
+}
+
+/// [`check_golden`] dentro de una prueba: falla con su mensaje.
+#[track_caller]
+pub fn assert_golden(image: &Image, path: &Path) {
+    if let Err(message) = check_golden(image, path) {
+        panic!("{message}");
+    }
+}
+
+impl Show for Color {
+    fn show(&self) -> String {
+        (self.r, self.g, self.b).show()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn failing_images_go_under_target_with_the_reference_path() {
+        let (obtained, diff) = failure_paths(Path::new(
+            "/x/repo/practica8-reflexion/tests/golden/figura-3.5.4.png",
+        ));
+        let text = obtained.display().to_string().replace('\\', "/");
+        assert!(
+            text.ends_with(
+                "/referencias-fallidas/practica8-reflexion/tests/golden/figura-3.5.4.obtenida.png"
+            ),
+            "{text}"
+        );
+        assert_eq!(diff.file_name().unwrap(), "figura-3.5.4.diferencia.png");
+        assert_eq!(failure_dir().file_name().unwrap(), "referencias-fallidas");
+    }
+
+    #[test]
+    fn the_difference_image_marks_what_changed_in_red() {
+        let mut a = Image::new(2, 1);
+        let b = a.clone();
+        a.set(1, 0, Color::WHITE);
+        let d = a.difference_image(&b);
+        assert_eq!(d.get(0, 0), Color::BLACK);
+        assert_eq!(d.get(1, 0), Color::new(1.0, 0.0, 0.0));
+    }
 }

@@ -5,7 +5,7 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use approx::assert_abs_diff_eq;
+use practica2_color::check::Row;
 use practica2_color::{Color, Image, ImageError, Material};
 
 /// La imagen de 3×2 de la fe de erratas §2:
@@ -56,25 +56,36 @@ impl Drop for DirTemporal {
     }
 }
 
+/// La fila `n` de la tabla de este cuaderno (la tesis sólo tiene la fila
+/// «NA → test.ppm», fe de erratas II-8).
+fn fila(n: u32, what: &str) -> Row {
+    Row::new("Tabla 2.2.1", n, what)
+}
+
 // ---------------------------------------------------------------------------
 // El PPM de texto (P3)
 // ---------------------------------------------------------------------------
 
 #[test]
-fn generacion_de_un_archivo_ppm() {
+fn fila_01_generacion_de_un_archivo_ppm() {
     // El cuaderno REDONDEA (0.5 · 255 = 127.5 → 128); la tesis trunca con
     // `to_i` y escribe `127 127 127` en el último píxel (fe de erratas II-2).
     let ppm = imagen_3x2().to_ppm();
-    assert!(ppm.ends_with("255 255 255 0 0 0 128 128 128\n"), "{ppm}");
-    insta::assert_snapshot!(ppm);
+    fila(1, "el PPM de la imagen de 3×2")
+        .anexo("«… 127 127 127» en la última fila", "II-2")
+        .eq(
+            ppm.as_str(),
+            "P3\n3 2\n255\n255 0 0 0 255 0 0 0 255\n255 255 255 0 0 0 128 128 128\n",
+        );
+    insta::assert_snapshot!("generacion_de_un_archivo_ppm", ppm);
 }
 
 #[test]
-fn ppm_de_una_imagen_nueva_es_negro() {
+fn fila_02_ppm_de_una_imagen_nueva_es_negro() {
     // Fe de erratas II-3: la tesis crea la imagen vacía y `to_PPM` falla.
-    assert_eq!(
-        Image::new(2, 2).to_ppm(),
-        "P3\n2 2\n255\n0 0 0 0 0 0\n0 0 0 0 0 0\n"
+    fila(2, "el PPM de Image::new(2, 2)").erratum("II-3").eq(
+        Image::new(2, 2).to_ppm().as_str(),
+        "P3\n2 2\n255\n0 0 0 0 0 0\n0 0 0 0 0 0\n",
     );
 }
 
@@ -91,42 +102,65 @@ fn imagen_ancha() -> Image {
 }
 
 #[test]
-fn ppm_lineas_de_a_lo_mas_70_caracteres() {
+fn fila_03_ppm_lineas_de_a_lo_mas_70_caracteres() {
+    let row = fila(
+        3,
+        "líneas de a lo más 70 caracteres, sin espacios sobrantes",
+    )
+    .erratum("II-4");
     let img = imagen_ancha();
     let ppm = img.to_ppm();
     let lineas: Vec<&str> = ppm.lines().collect();
-    assert_eq!(&lineas[..3], ["P3", "40 2", "255"]);
+    row.eq(&lineas[..3], &["P3", "40 2", "255"][..]);
     for (i, l) in lineas.iter().enumerate() {
-        assert!(l.len() <= 70, "la línea {i} mide {}: {l:?}", l.len());
-        assert!(
+        let row = row.with(format!("línea {i}"));
+        row.holds(
+            l.len() <= 70,
+            "a lo más 70 caracteres",
+            format!("{} en {l:?}", l.len()),
+        );
+        row.holds(
             !l.starts_with(' ') && !l.ends_with(' '),
-            "espacios sobrantes: {l:?}"
+            "ningún espacio al principio ni al final",
+            format!("{l:?}"),
         );
     }
-    // 240 valores no caben en 2 líneas de 70 caracteres: hubo cortes.
-    assert!(lineas.len() > 3 + 2 * 2, "{} líneas", lineas.len());
+    // 240 valores (de 1 a 3 cifras y un espacio) no caben en 2 líneas de 70
+    // caracteres: hubo cortes.
+    row.holds(
+        lineas.len() > 3 + 2 * 2,
+        "más de 7 líneas (la cabecera y filas cortadas)",
+        format!("{} líneas", lineas.len()),
+    );
 }
 
 #[test]
-fn ppm_conserva_todos_los_valores_en_orden() {
+fn fila_04_ppm_conserva_todos_los_valores_en_orden() {
+    let row = fila(4, "los 240 valores del PPM de 40×2, en orden");
     let img = imagen_ancha();
     let ppm = img.to_ppm();
     let valores: Vec<u8> = ppm
         .lines()
         .skip(3)
         .flat_map(str::split_whitespace)
-        .map(|t| t.parse().expect("un número de 0 a 255"))
+        .map(|t| {
+            t.parse()
+                .unwrap_or_else(|_| row.fail("números de 0 a 255", &format!("{t:?}")))
+        })
         .collect();
-    assert_eq!(valores.len(), 40 * 2 * 3);
-    assert_eq!(valores, img.to_rgb8());
-    // Y no son todos iguales: la prueba vería un orden equivocado.
-    assert_eq!(&valores[..6], &[0, 255, 0, 3, 252, 23]);
+    row.eq(valores.len(), 40 * 2 * 3);
+    row.eq(&valores[..], &img.to_rgb8()[..]);
+    // Y no son todos iguales: la prueba vería un orden equivocado. El píxel
+    // (0, 0) es (0, 1, 0) → 0 255 0; el (1, 0), con t = 1/79, es
+    // (0.0127, 0.987, 0.0886) → 3 252 23.
+    row.eq(&valores[..6], &[0, 255, 0, 3, 252, 23][..]);
 }
 
 #[test]
-fn ppm_cada_fila_empieza_en_una_linea_nueva() {
+fn fila_05_ppm_cada_fila_empieza_en_una_linea_nueva() {
     // Las líneas cortadas de la fila 0 deben sumar exactamente sus 120
     // valores: la fila 1 no puede empezar a media línea.
+    let row = fila(5, "cada fila de la imagen empieza en una línea nueva");
     let ppm = imagen_ancha().to_ppm();
     let mut acumulado = 0;
     let mut finales = Vec::new();
@@ -134,8 +168,12 @@ fn ppm_cada_fila_empieza_en_una_linea_nueva() {
         acumulado += linea.split_whitespace().count();
         finales.push(acumulado);
     }
-    assert!(finales.contains(&120), "fines de línea: {finales:?}");
-    assert_eq!(finales.last(), Some(&240));
+    row.holds(
+        finales.contains(&120),
+        "una línea que termine justo en el valor 120 (el fin de la fila 0)",
+        format!("líneas que terminan en los valores {finales:?}"),
+    );
+    row.eq(finales.last(), Some(&240));
 }
 
 // ---------------------------------------------------------------------------
@@ -143,14 +181,14 @@ fn ppm_cada_fila_empieza_en_una_linea_nueva() {
 // ---------------------------------------------------------------------------
 
 #[test]
-fn ppm_binario() {
+fn fila_06_ppm_binario() {
     let mut img = Image::new(2, 1);
     img.set(0, 0, Color::new(1.0, 0.5, 0.0));
     img.set(1, 0, Color::new(0.2, 0.4, 0.6));
     let mut esperado = b"P6\n2 1\n255\n".to_vec();
     // 0.2·255 = 51, 0.4·255 = 102, 0.6·255 = 153 (exactos tras redondear).
     esperado.extend_from_slice(&[255, 128, 0, 51, 102, 153]);
-    assert_eq!(img.to_ppm_binary(), esperado);
+    fila(6, "el PPM binario de 2×1").eq(img.to_ppm_binary(), esperado);
 }
 
 // ---------------------------------------------------------------------------
@@ -158,47 +196,54 @@ fn ppm_binario() {
 // ---------------------------------------------------------------------------
 
 #[test]
-fn color_a_8_bits_redondea() {
-    // La tesis (truncando) da [0, 127, 255].
-    assert_eq!(Color::new(0.0, 0.5, 1.0).to_rgb8(), [0, 128, 255]);
+fn fila_07_color_a_8_bits_redondea() {
+    // 0.5 · 255 = 127.5 → 128.
+    fila(7, "(0, 0.5, 1) a 8 bits")
+        .anexo("[0, 127, 255]", "II-2")
+        .eq(Color::new(0.0, 0.5, 1.0).to_rgb8(), [0, 128, 255]);
 }
 
 #[test]
-fn color_a_8_bits_recorta() {
-    // 0.999 · 255 = 254.745 → 255; la tesis da 254.
-    assert_eq!(Color::new(1.2, -0.1, 0.999).to_rgb8(), [255, 0, 255]);
+fn fila_08_color_a_8_bits_recorta() {
+    // 1.2 → 1 → 255, −0.1 → 0, 0.999 · 255 = 254.745 → 255.
+    fila(8, "(1.2, −0.1, 0.999) a 8 bits")
+        .anexo("[255, 0, 254]", "II-2")
+        .eq(Color::new(1.2, -0.1, 0.999).to_rgb8(), [255, 0, 255]);
 }
 
 #[test]
-fn color_a_8_bits_valores_pequenos() {
-    // 0.51 → 1, 1.02 → 1, 127.9845 → 128; la tesis da [0, 1, 127].
-    assert_eq!(Color::new(0.002, 0.004, 0.5019).to_rgb8(), [1, 1, 128]);
+fn fila_09_color_a_8_bits_valores_pequenos() {
+    // 0.51 → 1, 1.02 → 1, 127.9845 → 128.
+    fila(9, "(0.002, 0.004, 0.5019) a 8 bits")
+        .anexo("[0, 1, 127]", "II-2")
+        .eq(Color::new(0.002, 0.004, 0.5019).to_rgb8(), [1, 1, 128]);
 }
 
 #[test]
-fn color_a_8_bits_nan_e_infinitos() {
-    assert_eq!(
+fn fila_10_color_a_8_bits_nan_e_infinitos() {
+    // NaN → 0; +∞ se recorta a 1 → 255; −∞ a 0.
+    fila(10, "(NaN, ∞, −∞) a 8 bits").eq(
         Color::new(f64::NAN, f64::INFINITY, f64::NEG_INFINITY).to_rgb8(),
-        [0, 255, 0]
+        [0, 255, 0],
     );
 }
 
 #[test]
-fn color_a_8_bits_frontera_del_redondeo() {
+fn fila_11_color_a_8_bits_frontera_del_redondeo() {
     // 1.49/255 → 1.49 → 1 y 1.51/255 → 1.51 → 2.
-    assert_eq!(
+    fila(11, "(1.49/255, 1.51/255, 0) a 8 bits").eq(
         Color::new(1.49 / 255.0, 1.51 / 255.0, 0.0).to_rgb8(),
-        [1, 2, 0]
+        [1, 2, 0],
     );
 }
 
 #[test]
-fn imagen_a_8_bits_fila_por_fila() {
-    assert_eq!(
+fn fila_12_imagen_a_8_bits_fila_por_fila() {
+    fila(12, "la imagen de 3×2 a 8 bits").eq(
         imagen_3x2().to_rgb8(),
-        [
-            255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255, 0, 0, 0, 128, 128, 128
-        ]
+        vec![
+            255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255, 0, 0, 0, 128, 128, 128,
+        ],
     );
 }
 
@@ -207,32 +252,36 @@ fn imagen_a_8_bits_fila_por_fila() {
 // ---------------------------------------------------------------------------
 
 #[test]
-fn suma_de_colores() {
+fn fila_13_suma_de_colores() {
+    // 0.1 + 0.4 = 0.5, 0.2 + 0.5 = 0.7, 0.3 + 0.9 = 1.2 (con el redondeo de
+    // f64: se compara con tolerancia).
     let c = Color::new(0.1, 0.2, 0.3) + Color::new(0.4, 0.5, 0.9);
-    assert_abs_diff_eq!(c, Color::new(0.5, 0.7, 1.2), epsilon = 1e-15);
+    fila(13, "(0.1, 0.2, 0.3) + (0.4, 0.5, 0.9)").near(c, Color::new(0.5, 0.7, 1.2), 1e-15);
     let mut d = Color::new(0.25, 0.0, 1.0);
     d += Color::new(0.25, 0.5, 0.5);
-    assert_eq!(d, Color::new(0.5, 0.5, 1.5));
+    fila(13, "(0.25, 0, 1) += (0.25, 0.5, 0.5)").eq(d, Color::new(0.5, 0.5, 1.5));
 }
 
 #[test]
-fn color_por_escalar() {
-    assert_eq!(Color::new(0.25, 0.5, 1.0) * 2.0, Color::new(0.5, 1.0, 2.0));
-    assert_eq!(2.0 * Color::new(0.25, 0.5, 1.0), Color::new(0.5, 1.0, 2.0));
-    assert_eq!(Color::new(0.5, 1.0, 2.0) / 2.0, Color::new(0.25, 0.5, 1.0));
+fn fila_14_color_por_escalar() {
+    fila(14, "(0.25, 0.5, 1) · 2").eq(Color::new(0.25, 0.5, 1.0) * 2.0, Color::new(0.5, 1.0, 2.0));
+    fila(14, "2 · (0.25, 0.5, 1)").eq(2.0 * Color::new(0.25, 0.5, 1.0), Color::new(0.5, 1.0, 2.0));
+    fila(14, "(0.5, 1, 2) / 2").eq(Color::new(0.5, 1.0, 2.0) / 2.0, Color::new(0.25, 0.5, 1.0));
 }
 
 #[test]
-fn color_por_color_canal_a_canal() {
+fn fila_15_color_por_color_canal_a_canal() {
     // Producto de Hadamard (fe de erratas II-7): luz blanca tenue sobre
     // una superficie roja refleja sólo rojo.
     let luz = Color::new(0.5, 0.5, 0.25);
     let superficie = Color::new(1.0, 0.0, 0.5);
-    assert_eq!(luz * superficie, Color::new(0.5, 0.0, 0.125));
+    fila(15, "(0.5, 0.5, 0.25) ⊙ (1, 0, 0.5)")
+        .erratum("II-7")
+        .eq(luz * superficie, Color::new(0.5, 0.0, 0.125));
 }
 
 #[test]
-fn suma_de_muchos_colores() {
+fn fila_16_suma_de_muchos_colores() {
     let total: Color = [
         Color::new(0.25, 0.0, 0.0),
         Color::new(0.0, 0.5, 0.0),
@@ -240,7 +289,7 @@ fn suma_de_muchos_colores() {
     ]
     .into_iter()
     .sum();
-    assert_eq!(total, Color::new(1.25, 1.5, 1.0));
+    fila(16, "la suma (.sum()) de tres colores").eq(total, Color::new(1.25, 1.5, 1.0));
 }
 
 // ---------------------------------------------------------------------------
@@ -248,23 +297,25 @@ fn suma_de_muchos_colores() {
 // ---------------------------------------------------------------------------
 
 #[test]
-fn imagen_nueva_reservada_en_negro() {
+fn fila_17_imagen_nueva_reservada_en_negro() {
     // Fe de erratas II-3.
+    let row = fila(17, "Image::new(4, 3)").erratum("II-3");
     let img = Image::new(4, 3);
-    assert_eq!((img.width, img.height), (4, 3));
-    assert_eq!(img.data.len(), 12);
-    assert!(img.data.iter().all(|&c| c == Color::BLACK));
+    row.eq((img.width, img.height), (4, 3));
+    row.eq(img.data.len(), 12);
+    row.eq(img.data.iter().all(|&c| c == Color::BLACK), true);
 }
 
 #[test]
-fn imagen_guarda_por_filas() {
+fn fila_18_imagen_guarda_por_filas() {
+    let row = fila(18, "el píxel (x, y) está en data[y · ancho + x]");
     let mut img = Image::new(3, 2);
     let c = Color::new(0.1, 0.2, 0.3);
     img.set(2, 1, c);
-    assert_eq!(img.get(2, 1), c);
-    assert_eq!(img.data[img.width + 2], c); // y · ancho + x
-    assert_eq!(img.get(1, 1), Color::BLACK);
-    assert_eq!(img.get(2, 0), Color::BLACK);
+    row.eq(img.get(2, 1), c);
+    row.eq(img.data[img.width + 2], c); // y · ancho + x
+    row.eq(img.get(1, 1), Color::BLACK);
+    row.eq(img.get(2, 0), Color::BLACK);
 }
 
 // ---------------------------------------------------------------------------
@@ -272,40 +323,53 @@ fn imagen_guarda_por_filas() {
 // ---------------------------------------------------------------------------
 
 #[test]
-fn png_ida_y_vuelta() {
+fn fila_19_png_ida_y_vuelta() {
+    let row = fila(19, "guardar un PNG y leerlo");
     let dir = DirTemporal::new("png");
     let ruta = dir.path("prueba.png");
     let img = imagen_ancha();
-    img.save(&ruta).expect("guardar el PNG");
-    let leida = Image::load_png(&ruta).expect("leer el PNG");
-    assert_eq!((leida.width, leida.height), (40, 2));
-    assert_eq!(leida.to_rgb8(), img.to_rgb8());
+    row.ok(img.save(&ruta), "guardar el PNG sin error");
+    let leida = row.ok(Image::load_png(&ruta), "leer el PNG");
+    row.eq((leida.width, leida.height), (40, 2));
+    row.eq(leida.to_rgb8(), img.to_rgb8());
     // No queda el temporal de la escritura atómica.
-    assert_eq!(dir.archivos(), ["prueba.png"]);
+    row.eq(dir.archivos(), vec!["prueba.png".to_string()]);
 }
 
 #[test]
-fn guardar_ppm_escribe_el_p3() {
+fn fila_20_guardar_ppm_escribe_el_p3() {
+    // La extensión se reconoce sin importar mayúsculas: `.PPM` es un PPM.
+    let row = fila(20, "guardar «prueba.PPM»");
     let dir = DirTemporal::new("ppm");
     let ruta = dir.path("prueba.PPM");
     let img = imagen_3x2();
-    img.save(&ruta).expect("guardar el PPM");
-    assert_eq!(fs::read_to_string(&ruta).expect("leer"), img.to_ppm());
-    assert_eq!(dir.archivos(), ["prueba.PPM"]);
+    row.ok(img.save(&ruta), "guardar el PPM sin error");
+    let texto = row.ok(fs::read_to_string(&ruta), "leer el archivo");
+    row.eq(texto, img.to_ppm());
+    row.eq(dir.archivos(), vec!["prueba.PPM".to_string()]);
 }
 
 #[test]
-fn guardar_con_extension_desconocida_falla() {
+fn fila_21_guardar_con_extension_desconocida_falla() {
     let dir = DirTemporal::new("formato");
     for nombre in ["prueba.jpg", "prueba", "prueba.ppm.txt"] {
+        let row = fila(21, "guardar con una extensión que no es .png ni .ppm").with(nombre);
         let ruta = dir.path(nombre);
         match imagen_3x2().save(&ruta) {
-            Err(ImageError::Format(p)) => assert_eq!(p, ruta),
-            otro => panic!("{nombre}: se esperaba ImageError::Format, se obtuvo {otro:?}"),
+            Err(ImageError::Format(p)) => row.holds(
+                p == ruta,
+                format!("Err(ImageError::Format({}))", ruta.display()),
+                format!("Err(ImageError::Format({}))", p.display()),
+            ),
+            otro => row.fail("Err(ImageError::Format(…))", &format!("{otro:?}")),
         }
-        assert!(!Path::new(&ruta).exists(), "{nombre} no debía crearse");
+        row.holds(
+            !Path::new(&ruta).exists(),
+            "que no se cree el archivo",
+            "el archivo existe",
+        );
     }
-    assert!(dir.archivos().is_empty(), "{:?}", dir.archivos());
+    fila(21, "guardar con una extensión que no es .png ni .ppm").eq(dir.archivos(), Vec::new());
 }
 
 // ---------------------------------------------------------------------------
@@ -313,22 +377,30 @@ fn guardar_con_extension_desconocida_falla() {
 // ---------------------------------------------------------------------------
 
 #[test]
-fn material_predeterminado() {
-    // Fe de erratas VIII-6: la tesis usa ior = 0.0, que apaga la refracción.
+fn fila_22_material_predeterminado() {
+    // Blanco mate: diffuse 1, sin brillo, reflejo ni transparencia, e ior 1
+    // (el aire). La tesis usa ior = 0.0, que apaga la refracción.
+    let row = fila(22, "Material::default()");
     let m = Material::default();
-    assert_eq!(m.ior, 1.0);
-    assert_eq!(m.color, Color::WHITE);
-    assert_eq!(
+    row.clone().anexo("ior = 0", "VIII-6").eq(m.ior, 1.0);
+    row.eq(m.color, Color::WHITE);
+    row.eq(
         (m.diffuse, m.specular, m.reflect, m.transmit),
-        (1.0, 0.0, 0.0, 0.0)
+        (1.0, 0.0, 0.0, 0.0),
     );
+    row.eq(m.shininess, 0.0);
 }
 
 #[test]
-fn material_mate() {
+fn fila_23_material_mate() {
+    let row = fila(23, "Material::flat(rojo)");
     let rojo = Color::new(1.0, 0.0, 0.0);
     let m = Material::flat(rojo);
-    assert_eq!(m.color, rojo);
-    assert_eq!(m.ior, 1.0);
-    assert_eq!(m.diffuse, 1.0);
+    row.eq(m.color, rojo);
+    row.eq(m.ior, 1.0);
+    row.eq(m.diffuse, 1.0);
+    row.eq(
+        (m.specular, m.shininess, m.reflect, m.transmit),
+        (0.0, 0.0, 0.0, 0.0),
+    );
 }
