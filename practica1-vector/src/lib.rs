@@ -12,7 +12,7 @@ use approx::{AbsDiffEq, RelativeEq, UlpsEq};
 /// Es un tipo de valor: se copia al asignarlo y ninguna operación lo modifica
 /// (la tesis usa `normalize!`, que cambia el objeto; aquí `normalize` devuelve
 /// un vector nuevo).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Clone, Copy, PartialEq, Default)]
 pub struct Vector3 {
     /// Componente x.
     pub x: f64,
@@ -20,6 +20,19 @@ pub struct Vector3 {
     pub y: f64,
     /// Componente z.
     pub z: f64,
+}
+
+impl fmt::Debug for Vector3 {
+    /// Como el `Debug` derivado, `Vector3 { x: …, y: …, z: … }`, pero
+    /// siempre en una línea (también con `{:#?}`): así una prueba de
+    /// `proptest` que falla muestra su entrada en una línea por valor.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "Vector3 {{ x: {:?}, y: {:?}, z: {:?} }}",
+            self.x, self.y, self.z
+        )
+    }
 }
 
 impl Vector3 {

@@ -7,7 +7,7 @@ use approx::AbsDiffEq;
 ///
 /// Los cálculos de iluminación pueden pasar de 1 (dos luces sobre el mismo
 /// punto): el color sólo se recorta al convertirlo a 8 bits ([`Color::to_rgb8`]).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Clone, Copy, PartialEq, Default)]
 pub struct Color {
     /// Rojo.
     pub r: f64,
@@ -15,6 +15,19 @@ pub struct Color {
     pub g: f64,
     /// Azul.
     pub b: f64,
+}
+
+impl std::fmt::Debug for Color {
+    /// Como el `Debug` derivado, `Color { r: …, g: …, b: … }`, pero
+    /// siempre en una línea (también con `{:#?}`): así una prueba de
+    /// `proptest` que falla muestra su entrada en una línea por valor.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "Color {{ r: {:?}, g: {:?}, b: {:?} }}",
+            self.r, self.g, self.b
+        )
+    }
 }
 
 impl Color {

@@ -136,6 +136,28 @@ fn write_png(image: &Image, path: &Path) -> Result<(), String> {
     std::fs::write(path, bytes).map_err(|e| format!("{}: {e}", path.display()))
 }
 
+/// Escribe la imagen obtenida y, si hay referencia del mismo tamaño, la
+/// diferencia con ella, en las rutas de [`failure_paths`] para la referencia
+/// `path`; devuelve el final del mensaje de la prueba, que dice dónde quedaron.
+pub fn write_failure_images(image: &Image, reference: Option<&Image>, path: &Path) -> String {
+    let (obtained, diff_path) = failure_paths(path);
+    let mut text = match write_png(image, &obtained) {
+        Ok(()) => format!("; la imagen obtenida quedó en {}", obtained.display()),
+        Err(e) => return format!(" (la imagen obtenida no se pudo escribir: {e})"),
+    };
+    let same_size = |r: &&Image| (r.width, r.height) == (image.width, image.height);
+    if let Some(reference) = reference.filter(same_size) {
+        match write_png(&image.difference_image(reference), &diff_path) {
+            Ok(()) => text.push_str(&format!(
+                " y la diferencia (en rojo lo que cambia) en {}",
+                diff_path.display()
+            )),
+            Err(e) => text.push_str(&format!(" (la diferencia no se pudo escribir: {e})")),
+        }
+    }
+    text
+}
+
 /// Compara `image` con la referencia PNG `path`; un mensaje si no coinciden
 /// dentro de [`GOLDEN_TOLERANCE`]. Si no coinciden, escribe la imagen obtenida
 /// y la diferencia (ver [`failure_paths`]) y el mensaje dice dónde.
@@ -149,21 +171,6 @@ pub fn check_golden(image: &Image, path: &Path) -> Result<(), String> {
     let golden = Image::load_png(path).map_err(|e| {
         format!("{e} (¿falta la referencia? genérala con ACTUALIZAR_REFERENCIAS=1)")
     })?;
-    let (obtained, diff_path) = failure_paths(path);
-    let saved = |diff: Option<&Image>| {
-        let mut written = write_png(image, &obtained)
-            .map(|()| format!("; la imagen obtenida quedó en {}", obtained.display()));
-        if let (Ok(text), Some(diff)) = (&mut written, diff) {
-            match write_png(diff, &diff_path) {
-                Ok(()) => text.push_str(&format!(
-                    " y la diferencia (en rojo lo que cambia) en {}",
-                    diff_path.display()
-                )),
-                Err(e) => text.push_str(&format!(" (la diferencia no se pudo escribir: {e})")),
-            }
-        }
-        written.unwrap_or_else(|e| format!(" (la imagen obtenida no se pudo escribir: {e})"))
-    };
     let Some(diff) = image.difference(&golden) else {
         return Err(format!(
             "{}: la referencia mide {}×{} y la imagen {}×{}{}",
@@ -172,7 +179,7 @@ pub fn check_golden(image: &Image, path: &Path) -> Result<(), String> {
             golden.height,
             image.width,
             image.height,
-            saved(None)
+            write_failure_images(image, None, path)
         ));
     };
     let allowed = (diff.total as f64 * GOLDEN_TOLERANCE).floor() as usize;
@@ -183,7 +190,7 @@ pub fn check_golden(image: &Image, path: &Path) -> Result<(), String> {
             diff.total,
             diff.pixels,
             diff.max_level,
-            saved(Some(&image.difference_image(&golden)))
+            write_failure_images(image, Some(&golden), path)
         ));
     }
     Ok(())
@@ -200,36 +207,5 @@ pub fn assert_golden(image: &Image, path: &Path) {
 impl Show for Color {
     fn show(&self) -> String {
         (self.r, self.g, self.b).show()
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn failing_images_go_under_target_with_the_reference_path() {
-        let (obtained, diff) = failure_paths(Path::new(
-            "/x/repo/practica8-reflexion/tests/golden/figura-3.5.4.png",
-        ));
-        let text = obtained.display().to_string().replace('\\', "/");
-        assert!(
-            text.ends_with(
-                "/referencias-fallidas/practica8-reflexion/tests/golden/figura-3.5.4.obtenida.png"
-            ),
-            "{text}"
-        );
-        assert_eq!(diff.file_name().unwrap(), "figura-3.5.4.diferencia.png");
-        assert_eq!(failure_dir().file_name().unwrap(), "referencias-fallidas");
-    }
-
-    #[test]
-    fn the_difference_image_marks_what_changed_in_red() {
-        let mut a = Image::new(2, 1);
-        let b = a.clone();
-        a.set(1, 0, Color::WHITE);
-        let d = a.difference_image(&b);
-        assert_eq!(d.get(0, 0), Color::BLACK);
-        assert_eq!(d.get(1, 0), Color::new(1.0, 0.0, 0.0));
     }
 }

@@ -18,7 +18,7 @@
 
 use std::path::{Path, PathBuf};
 
-use proyecto1::golden::GOLDEN_TOLERANCE;
+use proyecto1::golden::{GOLDEN_TOLERANCE, write_failure_images};
 use proyecto1::{Color, Image, Raycaster, Scene, load_scene, render_with};
 
 /// La fracción de píxeles que puede cambiar: 0.1 %, la tolerancia común de
@@ -126,16 +126,15 @@ fn check_against_golden(image: &Image, name: &str) {
     // La misma cuenta que la comparación común del cuaderno.
     let shared = image.difference(&reference).expect("mismo tamaño");
     assert_eq!(shared.pixels, c.differing);
-    assert!(
-        c.differing <= allowed && c.interior == 0,
-        "{name}: {} de {total} píxeles distintos (se toleran {allowed}, sólo en contornos); \
-         {} fuera de un contorno; la mayor diferencia es de {} niveles. \
-         Primeros (x, y, nuevo, referencia): {:?}",
-        c.differing,
-        c.interior,
-        shared.max_level,
-        c.examples
-    );
+    if !(c.differing <= allowed && c.interior == 0) {
+        let written = write_failure_images(image, Some(&reference), &path);
+        panic!(
+            "{name}: {} de {total} píxeles distintos (se toleran {allowed}, sólo en contornos); \
+             {} fuera de un contorno; la mayor diferencia es de {} niveles. \
+             Primeros (x, y, nuevo, referencia): {:?}{written}",
+            c.differing, c.interior, shared.max_level, c.examples
+        );
+    }
 }
 
 /// Comprueba el color de algunos píxeles, con su explicación.

@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use proyecto2::golden::check_golden;
+use proyecto2::golden::assert_golden;
 use proyecto2::{Camera, Color, Image, Oversampled, Raytracer, Scene, Vector3, parse_scene};
 
 fn escenas() -> PathBuf {
@@ -125,5 +125,5 @@ fn figura_3_5_6_implementacion_final_de_referencia() {
     }
 
     let golden = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden/figura-3.5.6.png");
-    check_golden(&image, &golden).unwrap();
+    assert_golden(&image, &golden);
 }

@@ -5,13 +5,13 @@
 //! mirarla antes de confirmarla):
 //!
 //! ```text
-//! ACTUALIZAR_REFERENCIAS=1 cargo test -p practica6-luces --test figura_3_5_2
+//! ACTUALIZAR_REFERENCIAS=1 cargo test -p practica6-luces --test varias figura_3_5_2
 //! ```
 
 use std::path::Path;
 
 use practica6_luces::{
-    Image, LightShading, LightType, Scene, golden::check_golden, load_scene, parse_scene,
+    Image, LightShading, LightType, Scene, golden::assert_golden, load_scene, parse_scene,
     render_with,
 };
 
@@ -85,7 +85,7 @@ fn coincide_con_la_referencia() {
     let scene = load_scene::<Scene>(Path::new(FILE)).unwrap().scene;
     let image = render(&scene);
     assert!(image.data.iter().all(|c| c.is_finite()));
-    check_golden(&image, Path::new(GOLDEN)).unwrap_or_else(|e| panic!("{e}"));
+    assert_golden(&image, Path::new(GOLDEN));
 }
 
 #[test]

@@ -10,14 +10,14 @@
 //! antes de confirmarlas):
 //!
 //! ```text
-//! ACTUALIZAR_REFERENCIAS=1 cargo test -p practica7-phong --test figuras
+//! ACTUALIZAR_REFERENCIAS=1 cargo test -p practica7-phong --test varias figuras
 //! ```
 
 use std::path::Path;
 
 use practica7_phong::{
-    Color, Image, LightShading, PhongShading, Scene, golden::check_golden, load_scene, parse_scene,
-    render_with,
+    Color, Image, LightShading, PhongShading, Scene, golden::assert_golden, load_scene,
+    parse_scene, render_with,
 };
 
 fn scene_path(name: &str) -> std::path::PathBuf {
@@ -70,7 +70,7 @@ fn figura_3_5_3_coincide_con_la_referencia() {
     assert!(loaded.warnings.is_empty(), "{:?}", loaded.warnings);
     let image = render(&loaded.scene);
     assert_eq!((image.width, image.height), (512, 512));
-    check_golden(&image, &golden("figura-3.5.3.png")).unwrap_or_else(|e| panic!("{e}"));
+    assert_golden(&image, &golden("figura-3.5.3.png"));
 }
 
 #[test]
@@ -99,7 +99,7 @@ fn figura_3_2_3_carga_con_avisos() {
 fn figura_3_2_3_coincide_con_la_referencia() {
     let image = render(&load("practica7-figura-3.2.3.txt").scene);
     assert_eq!((image.width, image.height), (1024, 768));
-    check_golden(&image, &golden("figura-3.2.3.png")).unwrap_or_else(|e| panic!("{e}"));
+    assert_golden(&image, &golden("figura-3.2.3.png"));
 }
 
 #[test]
