@@ -1,13 +1,25 @@
 //! `proyecto2 ESCENA [-o SALIDA]`: el raytracer de Whitted completo del Proyecto II.
 
+use std::path::Path;
 use std::process::ExitCode;
 
-use proyecto2::{Oversampled, Raytracer, Scene};
+use proyecto2::unfinished::run_guarded;
+use proyecto2::{Oversampled, PROYECTO_II, Raytracer, Scene};
 
 fn main() -> ExitCode {
-    proyecto2::cli::main::<Scene>(
+    // En un taller, las Prácticas I–IX están junto a esta carpeta.
+    let workshop = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    run_guarded(
         "proyecto2",
-        "Proyecto II: raytracer de Whitted (luces, sombras, Phong, reflexión, refracción y sobremuestreo).",
-        |scene: &Scene| Oversampled::new(scene).render(),
+        "el Proyecto II",
+        &workshop,
+        PROYECTO_II,
+        || {
+            proyecto2::cli::main::<Scene>(
+                "proyecto2",
+                "Proyecto II: raytracer de Whitted (luces, sombras, Phong, reflexión, refracción y sobremuestreo).",
+                |scene: &Scene| Oversampled::new(scene).render(),
+            )
+        },
     )
 }
