@@ -5,12 +5,17 @@
 //! - `cargo xtask calificar DIR [--csv ARCHIVO]`: califica un taller (o una
 //!   carpeta de talleres) con las pruebas oficiales de este repositorio.
 //! - `cargo xtask rendimiento`: el Apéndice 2 (tiempos con 1 hilo y con todos).
-//! - `cargo xtask libro`: copia las imágenes de referencia a la galería del libro.
+//! - `cargo xtask progreso [DIR]`: qué prácticas pasan, cuántas filas de cada
+//!   tabla y cuál es la siguiente región por escribir; `cargo xtask pista
+//!   REGIÓN` da sus pistas, de una en una.
+//! - `cargo xtask libro`: prepara el libro (las imágenes de la galería, los
+//!   capítulos de las prácticas y las pistas de cada README).
 //! - `cargo xtask grafica [OPCIONES]`: la gráfica error contra tiempo del libro
 //!   (ejecuta el crate `grafica`, que tiene las dependencias de medición).
 
 mod bench;
 mod grade;
+mod progress;
 mod skeleton;
 
 use std::fs;
@@ -49,11 +54,22 @@ Uso:
   cargo xtask verificar
       Para la integración continua: la solución aprueba el 100 % de cada tabla y,
       para cada práctica N, el esqueleto --desde N reprueba toda su tabla.
+  cargo xtask progreso [DIR] [--sin-pruebas] [--pista]
+      Dice, para el taller DIR (por omisión, éste), qué prácticas pasan, cuántas
+      filas de cada tabla pasan y cuál es la siguiente región por escribir.
+      --sin-pruebas      sólo mira qué regiones siguen con todo!() (rápido)
+      --pista            muestra además la primera pista de esa región
+  cargo xtask pista REGIÓN [NIVEL]
+      Las pistas de una región (las de xtask/pistas.md), de la más suave a la
+      más directa: NIVEL 1 (por omisión) da la primera, 2 las dos primeras…
+      REGIÓN es su nombre (dot, cross, …) o crate/región (practica2-color/operators).
   cargo xtask rendimiento [--repeticiones K]
       El Apéndice 2: renderiza sus dos escenas y la del Proyecto II con 1 hilo y
       con todos, y escribe la tabla de tiempos en docs/libro/rendimiento-datos.md.
   cargo xtask libro
-      Copia las imágenes de referencia a docs/libro/galeria/ (antes de mdbook build).
+      Prepara el libro antes de mdbook build: copia las imágenes de referencia a
+      docs/libro/galeria/, escribe los capítulos de las prácticas y pone en cada
+      README las pistas de xtask/pistas.md.
   cargo xtask grafica [--tamano N] [--corridas R] [--referencia N]
       Mide cada método de muestreo y de recursión (un hilo, --release) y escribe
       docs/libro/grafica/: datos.csv, grafica.svg, grafica-flip.svg y resumen.txt.
@@ -64,6 +80,8 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("esqueleto") => esqueleto(&args[1..]),
         Some("calificar") => grade::calificar(&args[1..]),
+        Some("progreso") => progress::progreso(&args[1..]),
+        Some("pista") => progress::pista(&args[1..]),
         Some("libro") => libro(),
         Some("verificar") => verificar(),
         Some("grafica") => grafica(&args[1..]),
@@ -249,6 +267,13 @@ fn libro() -> Result<(), String> {
         }
     }
     println!("{copied} imágenes copiadas a {}", dest_dir.display());
+    let changed = progress::write_readme_hints(&root)?;
+    if changed > 0 {
+        println!(
+            "pistas de {} puestas al día en {changed} README",
+            progress::HINTS_FILE
+        );
+    }
     Ok(())
 }
 

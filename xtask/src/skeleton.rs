@@ -141,7 +141,16 @@ fn enclosing_impl(source: &str, at: usize) -> Option<String> {
     }
     let header = stack.iter().rev().find_map(|h| {
         let h = h.split_whitespace().collect::<Vec<_>>().join(" ");
-        let h = h.trim_start_matches("unsafe ").to_string();
+        let h = h.trim_start_matches("pub ").trim_start_matches("unsafe ");
+        // El método por omisión de un rasgo se nombra como uno propio:
+        // `Raytracer::render_pixel`.
+        if let Some(name) = h.strip_prefix("trait ") {
+            let name: String = name
+                .chars()
+                .take_while(|c| c.is_alphanumeric() || *c == '_')
+                .collect();
+            return Some(name);
+        }
         h.strip_prefix("impl")
             .filter(|r| r.starts_with([' ', '<']))
             .map(str::to_string)
@@ -322,9 +331,13 @@ mod tests {
 
     #[test]
     fn methods_are_named_with_their_type_even_if_the_impl_starts_before_the_region() {
-        let src = "/// { doc }\nimpl<'a, W: World> Tracer<'a, W> where W: Sync {\n    fn keep(&self) {}\n    // ANCHOR: dot\n    pub fn dot(self) -> f64 {\n        { 1.0 }\n    }\n    // ANCHOR_END: dot\n}\n// ANCHOR: free\nfn shadow() -> f64 { 0.0 }\n// ANCHOR_END: free\n";
+        let src = "pub trait Raytracer {\n    // ANCHOR: px\n    fn render_pixel(&self) -> u8 { 0 }\n    // ANCHOR_END: px\n}\n/// { doc }\nimpl<'a, W: World> Tracer<'a, W> where W: Sync {\n    fn keep(&self) {}\n    // ANCHOR: dot\n    pub fn dot(self) -> f64 {\n        { 1.0 }\n    }\n    // ANCHOR_END: dot\n}\n// ANCHOR: free\nfn shadow() -> f64 { 0.0 }\n// ANCHOR_END: free\n";
         let (out, n) = blank_regions(src, "P");
-        assert_eq!(n, 2);
+        assert_eq!(n, 3);
+        assert!(
+            out.contains("escribe `Raytracer::render_pixel` (región «px»;"),
+            "{out}"
+        );
         assert!(
             out.contains("escribe `Tracer<'a, W>::dot` (región «dot»;"),
             "{out}"
