@@ -14,6 +14,7 @@
 //!   (ejecuta el crate `grafica`, que tiene las dependencias de medición).
 
 mod bench;
+mod book;
 mod grade;
 mod progress;
 mod skeleton;
@@ -274,6 +275,11 @@ fn libro() -> Result<(), String> {
             progress::HINTS_FILE
         );
     }
+    let chapters = book::write_chapters(&root)?;
+    println!(
+        "{chapters} capítulos de prácticas escritos en docs/libro/{}/",
+        book::GENERATED
+    );
     Ok(())
 }
 
