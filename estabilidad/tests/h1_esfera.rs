@@ -1,4 +1,4 @@
-//! Riesgo 1 de las notas de estabilidad: la intersección rayo–esfera.
+//! Riesgo 1 del capítulo «Estabilidad numérica» del libro: la intersección rayo–esfera.
 //!
 //! - 1a, cancelación en el discriminante. La tesis calcula
 //!   `r² + v² − |s|²` (ANEXO L3983–L4019, fe de erratas V-5) y la fórmula

@@ -1,4 +1,4 @@
-//! Riesgo 2 de las notas de estabilidad: el rayo secundario que vuelve a
+//! Riesgo 2 del capítulo «Estabilidad numérica» del libro: el rayo secundario que vuelve a
 //! chocar con la superficie de la que sale («acné»).
 //!
 //! El punto de choque calculado, `o + t·d`, tiene un error de redondeo del

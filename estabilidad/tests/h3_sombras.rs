@@ -1,4 +1,4 @@
-//! Riesgo 3 de las notas de estabilidad: sombras sin límite en la luz y que
+//! Riesgo 3 del capítulo «Estabilidad numérica» del libro: sombras sin límite en la luz y que
 //! dependen del orden de los objetos.
 //!
 //! El `calculate_shadow` de la tesis (L4231–L4248, con el rayo de L4299–L4305)
@@ -11,7 +11,7 @@
 //!
 //! Medido aquí:
 //!
-//! - La tabla de la fe de erratas (§7), las siete filas: la tesis da 0.5,
+//! - La tabla de sombras de la Práctica VI (Tabla 3.1.1), las siete filas: la tesis da 0.5,
 //!   0.25, 0.125, 0.5, 0, 1, 1; el cuaderno 0.25, 0.25, 0.25, 0.25, 0, 0,
 //!   0.25, que es lo correcto.
 //! - 2000 configuraciones al azar (1–5 esferas con transmitancias 0, ¼, ½,

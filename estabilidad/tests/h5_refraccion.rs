@@ -1,4 +1,4 @@
-//! Riesgo 5 de las notas de estabilidad: la refracción.
+//! Riesgo 5 del capítulo «Estabilidad numérica» del libro: la refracción.
 //!
 //! La tesis (ANEXO L4388–L4414) calcula `rn` con el vector incidente sin
 //! normalizar (fe de erratas VIII-2), escribe `n1*n1/n2*n2`, que vale n1²

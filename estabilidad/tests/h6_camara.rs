@@ -1,4 +1,4 @@
-//! Riesgo 6 de las notas de estabilidad: la base de la cámara cuando el
+//! Riesgo 6 del capítulo «Estabilidad numérica» del libro: la base de la cámara cuando el
 //! vector «arriba» es paralelo (o casi) a la dirección de vista.
 //!
 //! La tesis (L4171–L4176) calcula `vhor = normalize(look × up)` y

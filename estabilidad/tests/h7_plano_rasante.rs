@@ -1,4 +1,4 @@
-//! Riesgo 7 de las notas de estabilidad: el plano con `d·n ≈ 0`.
+//! Riesgo 7 del capítulo «Estabilidad numérica» del libro: el plano con `d·n ≈ 0`.
 //!
 //! `t = −(n·o + d)/(n·d)`: un rayo paralelo da ±∞, o NaN (0/0) si además va
 //! por dentro del plano; un origen sobre el plano da t = ±0; una componente

@@ -1,4 +1,4 @@
-//! Riesgo 8 de las notas de estabilidad: un NaN en la búsqueda del choque
+//! Riesgo 8 del capítulo «Estabilidad numérica» del libro: un NaN en la búsqueda del choque
 //! más cercano.
 //!
 //! Un NaN calculado en tiempo de ejecución (`0/0`, `∞ − ∞`, `√−1`) tiene en

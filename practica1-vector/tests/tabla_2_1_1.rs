@@ -1,5 +1,5 @@
 //! Tabla 2.1.1 de la tesis (L843–L852) con los valores correctos, más las
-//! pruebas que añade la fe de erratas (§1.3) y unas leyes algebraicas
+//! pruebas que añade la fe de erratas (I-6) y unas leyes algebraicas
 //! comprobadas con `proptest`.
 //!
 //! Cada renglón de la tabla es su propio `#[test]`.
@@ -69,7 +69,7 @@ fn fila_05_normalizacion() {
 }
 
 // ---------------------------------------------------------------------------
-// Fe de erratas §1.3: pruebas que la tesis no tiene (I-6)
+// Fe de erratas I-6: pruebas que la tesis no tiene
 // ---------------------------------------------------------------------------
 
 #[test]

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use practica2_color::check::Row;
 use practica2_color::{Color, Image, ImageError, Material};
 
-/// La imagen de 3×2 de la fe de erratas §2:
+/// La imagen de 3×2 que sustituye a la prueba de la tesis (fe de erratas II-8):
 /// rojo, verde, azul / blanco, negro, gris (0.5, 0.5, 0.5).
 fn imagen_3x2() -> Image {
     let mut img = Image::new(3, 2);

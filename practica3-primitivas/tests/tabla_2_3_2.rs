@@ -1,5 +1,5 @@
 //! Tabla 2.3.2 de la tesis (L1286–L1289) sustituida por pruebas que se pueden
-//! comprobar (fe de erratas III-4, §3): normales de la esfera y del plano,
+//! comprobar (fe de erratas III-4): normales de la esfera y del plano,
 //! la convención `n·p + d = 0` y los datos imposibles.
 
 use practica3_primitivas::check::{Debugged, Row};

@@ -1,6 +1,6 @@
 //! Tabla 2.4.1 de la tesis: leer `escenas/practica4-tabla-2.4.1.txt` e
 //! imprimir lo que se guardó. La tesis no da la salida esperada (fe de
-//! erratas IV-13); los valores de aquí son los de la fe de erratas, §4.2,
+//! erratas IV-13); los valores de aquí son los de la fe de erratas,
 //! recalculados en doble precisión.
 //!
 //! El archivo escribe `cameraPos`, `cameraLook` y `cameraUp` (IV-3): en la

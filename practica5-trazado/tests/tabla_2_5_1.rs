@@ -1,5 +1,5 @@
 //! Tabla 2.5.1 de la tesis, rehecha con valores comprobados (fe de erratas
-//! §5.3, casos T5.1–T5.6), y la búsqueda del objeto más cercano en una escena.
+//! casos T5.1–T5.6), y la búsqueda del objeto más cercano en una escena.
 //!
 //! La tabla impresa sólo trae la entrada «Esfera 1 3 3.0 1.5 0.8 1.0», con un
 //! número de más y sin salida esperada (fe de erratas V-9).
@@ -13,7 +13,7 @@ use practica5_trazado::{
 const EPS: f64 = 1e-6;
 
 /// La fila `n` de la tabla de este cuaderno: las filas 1 a 6 son los casos
-/// T5.1–T5.6 de la fe de erratas (§5.3), que sustituyen a la entrada impresa
+/// T5.1–T5.6 de la fe de erratas, que sustituyen a la entrada impresa
 /// sin salida esperada (V-9); las demás buscan el objeto más cercano.
 fn fila(n: u32, what: &str) -> Row {
     Row::new("Tabla 2.5.1", n, what)

@@ -2,7 +2,7 @@
 //!
 //! La tesis sólo pide «un archivo de escena → una imagen con luces y
 //! sombras» (fe de erratas VI-8). Aquí va la tabla de sombras de la fe de
-//! erratas §7: un punto del plano z = 0 cerca del origen, una luz puntual en
+//! erratas (VI-1, VI-2): un punto del plano z = 0 cerca del origen, una luz puntual en
 //! (0, 0, 10) y esferas de radio 0.5 sobre el eje z, translúcidas
 //! (`transmit 0.5`) en z = 3, 6 y 20 (ésta detrás de la luz) y una opaca en
 //! z = 2. Cada fila cambia el orden de los objetos en el archivo.
@@ -19,7 +19,7 @@ use practica6_luces::{
 };
 
 /// La fila `n` de la tabla: las filas 1 a 7 son la tabla de sombras de la fe
-/// de erratas (§7), que sustituye a la prueba sin escena de la tesis (VI-8);
+/// de erratas (VI-1, VI-2), que sustituye a la prueba sin escena de la tesis (VI-8);
 /// las demás, más casos de la misma escena y la palabra clave `light`.
 fn fila(n: u32, what: &str) -> Row {
     Row::new("Tabla 3.1.1", n, what)
@@ -105,7 +105,7 @@ fn shadow_on_plane(objects: &[&str]) -> f64 {
     calculate_shadow(scene.world(), origin, light.position)
 }
 
-// --- Las filas de la tabla (fe de erratas §7, columna «correcto»). ---
+// --- Las filas de la tabla (la columna «correcto» de la fe de erratas). ---
 
 #[test]
 fn fila_01_trans3_trans6_trans20_plano() {

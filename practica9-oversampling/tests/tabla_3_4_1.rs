@@ -183,7 +183,7 @@ fn fila_03_muestras_n2_los_centros_de_las_cuatro_subceldas() {
         s.clone(),
         vec![(2.25, 3.25), (2.25, 3.75), (2.75, 3.25), (2.75, 3.75)],
     );
-    // …y en la rejilla dos veces más fina, como las da la fe de erratas (§10).
+    // …y en la rejilla dos veces más fina, como las da la fe de erratas (IX-1, IX-2).
     row.with("en la rejilla fina").eq(
         on_fine_grid(&s, 2),
         vec![(4.5, 6.5), (4.5, 7.5), (5.5, 6.5), (5.5, 7.5)],
@@ -223,7 +223,7 @@ fn fila_04_muestras_n3_nueve_centros() {
 
 #[test]
 fn fila_05_todas_las_muestras_caen_dentro_del_pixel() {
-    // Fe de erratas §10: la tesis no reinicia `y` en cada columna; en la
+    // Fe de erratas IX-1: la tesis no reinicia `y` en cada columna; en la
     // rejilla fina sus muestras del píxel (2, 3) son, para N = 2,
     // (4,6) (4,7) (5,8) (5,9): la mitad son del píxel de abajo (IX-1), y
     // están en las esquinas de las subceldas, no en los centros (IX-2).

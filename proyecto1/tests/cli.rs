@@ -54,7 +54,7 @@ fn la_salida_por_omision_va_junto_a_la_escena_en_png() {
     assert!(files(&dir) == ["escenas"]);
     let image = Image::load_png(&dir.join("escenas/mi.escena.png")).unwrap();
     assert_eq!((image.width, image.height), (16, 12));
-    // Rojo arriba a la izquierda, verde arriba a la derecha (fe de erratas §6.1).
+    // Rojo arriba a la izquierda, verde arriba a la derecha (la tesis la muestra reflejada: fe de erratas IV-4).
     assert_eq!(image.get(5, 3).to_rgb8(), [255, 0, 0]);
     assert_eq!(image.get(10, 3).to_rgb8(), [0, 255, 0]);
     assert_eq!(image.get(5, 8).to_rgb8(), [0, 255, 0]);

@@ -103,7 +103,7 @@ fn figura_3_5_6_implementacion_final_de_referencia() {
     assert!(image.data.iter().all(|c| c.is_finite()));
 
     // La esfera verde (3, 1.5, 0.8) queda a la IZQUIERDA y la roja (1, 3, 0.7)
-    // a la derecha; en la tesis la imagen sale al revés (fe de erratas §11, IV-4).
+    // a la derecha; en la tesis la imagen sale al revés (fe de erratas IV-4).
     let camera = &scene.camera;
     for (centre, left, is_colour) in [
         (

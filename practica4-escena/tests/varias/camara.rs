@@ -1,4 +1,4 @@
-//! La cámara (fe de erratas §4.3): los vectores de cada escena de la tesis y
+//! La cámara (fe de erratas IV-4 a IV-10): los vectores de cada escena de la tesis y
 //! las propiedades que cualquier cámara válida debe cumplir.
 
 // Los valores esperados se copian con 6 decimales de la fe de erratas (0.707107
@@ -62,7 +62,7 @@ fn rayo(c: &Camera, x: usize, y: usize) -> Vector3 {
     c.direction(x as f64 + 0.5, y as f64 + 0.5)
 }
 
-// --- Tabla de la fe de erratas §4.3 ---------------------------------------
+// --- Los vectores de cada escena de la tesis, con la cámara correcta ---------------------------------------
 
 #[test]
 fn s1_vhor_vver_f1() {
@@ -98,7 +98,7 @@ fn s3b_up_no_perpendicular_basta_con_no_ser_paralelo() {
 
 #[test]
 fn s3_la_esfera_roja_cae_arriba_a_la_izquierda() {
-    // Fe de erratas §6.1: con la cámara correcta el material 0 (rojo) en
+    // Fe de erratas IV-4: con la cámara correcta el material 0 (rojo) en
     // (1, 0, −1) se ve arriba a la izquierda; el ANEXO lo pone a la derecha.
     let c = escena("proyecto1-figura-2.6.3.txt").camera;
     let hacia = v(1.0, 0.0, -1.0) - c.position;

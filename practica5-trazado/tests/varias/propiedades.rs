@@ -1,6 +1,7 @@
 //! Propiedades de las intersecciones, probadas con entradas al azar
 //! (`proptest`), y la estabilidad numérica del discriminante de la esfera
-//! (fe de erratas V-5; notas de estabilidad, riesgos 1a, 7 y 8).
+//! (fe de erratas V-5; en el libro, «Estabilidad numérica»: la esfera lejana, el
+//! plano rasante y NaN en el más cercano).
 
 use practica5_trazado::{
     Intersect, Object, Plane, Ray, Scene, Sphere, Vector3, World, parse_scene,
@@ -261,7 +262,7 @@ fn la_formula_de_la_tesis_ve_esferas_que_no_estan() {
 }
 
 // ---------------------------------------------------------------------------
-// NaN nunca gana (notas de estabilidad, riesgos 7 y 8).
+// NaN nunca gana (libro, «Estabilidad numérica»: el plano rasante y NaN).
 // ---------------------------------------------------------------------------
 
 fn empty_scene() -> Scene {

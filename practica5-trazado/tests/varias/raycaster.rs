@@ -237,7 +237,7 @@ plane 2 0.0 1.0 0.0 0.0
 fn proyecto1_en_miniatura_como_ppm() {
     // Arriba de la imagen es +x y la derecha es +z: rojo arriba a la
     // izquierda y abajo a la derecha, verde en las otras dos esquinas, y el
-    // plano azul en la cruz del centro y en los bordes (fe de erratas §6.1).
+    // plano azul en la cruz del centro y en los bordes (sin reflejar, fe de erratas IV-4).
     let s = scene(PROYECTO1_8X6);
     let image = Raycaster::new(&s).render();
     assert_eq!(image.get(2, 1), RED);

@@ -1,5 +1,5 @@
 //! La sombra de una superficie sobre sí misma («acné de sombra») a cualquier
-//! escala (notas de estabilidad, riesgos 2 y 3).
+//! escala (en el libro, «Estabilidad numérica»: el acné y las sombras).
 //!
 //! Un punto calculado sobre una superficie tiene un error de redondeo
 //! proporcional al tamaño de sus coordenadas. Si el rayo de sombra sale
