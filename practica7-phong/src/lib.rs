@@ -32,11 +32,12 @@ pub fn facing_normal(hit: &Hit, direction: Vector3) -> Vector3 {
 /// con R = 2(N·L)N − L y V = −dirección del rayo
 /// ```
 ///
-/// El término ambiental va tintado por el color del material, como dice el
+/// El término ambiental va teñido por el color del material, como dice el
 /// texto de la tesis (fe de erratas VII-2; su código suma la luz sola); el
-/// brillo especular usa R·V (VII-3) y tiene el color de la luz. Con
-/// `shininess = 0`, `(R·V)^0 = 1`: un brillo plano sobre todo el lado
-/// iluminado donde R·V > 0 (VII-6); usa `shininess ≥ 1`.
+/// brillo especular usa R·V, con R la luz reflejada (el texto escribe R·L
+/// con R el rayo de vista reflejado: es lo mismo, VII-3), y tiene el color
+/// de la luz. Con `shininess = 0`, `(R·V)^0 = 1`: un brillo plano sobre todo
+/// el lado iluminado donde R·V > 0 (VII-6); usa `shininess ≥ 1`.
 pub fn phong<W: World + ?Sized>(
     world: &W,
     lights: &[Light],

@@ -1,7 +1,7 @@
 //! Tabla 3.2.1 de la tesis, la prueba de la Práctica VII.
 //!
 //! La tesis sólo pide crear una escena y mirar la imagen. Aquí va el vector
-//! de prueba de la fe de erratas §8.2, calculado a mano: una esfera de
+//! de prueba calculado a mano: una esfera de
 //! radio 1 en el origen, un rayo desde (0, 0, 5) hacia −z que la toca en
 //! p = (0, 0, 1) con normal N = (0, 0, 1), una luz puntual blanca en
 //! (0, 10, 11), una ambiental de 0.1 y el material de color (1, 0.5, 0.25)
@@ -24,7 +24,7 @@ const EPS: f64 = 5e-7;
 const DEFAULT_EPS: f64 = f64::EPSILON;
 
 /// La fila `n` de la tabla: las filas 1 a 8 son el vector de prueba de la
-/// fe de erratas, §8.2, que sustituye a la prueba «crear una escena y mirar
+/// vector de prueba calculado a mano, que sustituye a la prueba «crear una escena y mirar
 /// la imagen» de la tesis; las demás, casos límite.
 fn fila(n: u32, what: &str) -> Row {
     Row::new("Tabla 3.2.1", n, what)
@@ -142,7 +142,7 @@ fn fila_04_termino_especular_del_color_de_la_luz() {
 }
 
 #[test]
-fn fila_05_termino_ambiental_tintado_por_el_material() {
+fn fila_05_termino_ambiental_tenido_por_el_material() {
     // 0.1 ⊙ (1, 0.5, 0.25).
     let s = scene();
     let ambient = shade(&s, &only(&s, LightType::Ambient), &s.materials[0]);
@@ -184,18 +184,18 @@ fn fila_07_el_trazador_y_la_imagen_dan_el_mismo_color() {
 }
 
 #[test]
-fn fila_08_valor_del_codigo_de_la_tesis_sin_tintar_el_ambiental() {
+fn fila_08_valor_del_codigo_de_la_tesis_sin_tenir_el_ambiental() {
     // El código de la tesis (ANEXO) suma la luz ambiental sola, sin
     // multiplicarla por el color del material (fe de erratas VII-2). Con las
     // mismas partes da otro color: más claro en verde y azul.
-    let row = fila(8, "el ambiental sin tintar, como el ANEXO").erratum("VII-2");
+    let row = fila(8, "el ambiental sin teñir, como el ANEXO").erratum("VII-2");
     let s = scene();
     let m = s.materials[0];
     let points = only(&s, LightType::Point);
     let ambient_light = only(&s, LightType::Ambient)[0].color;
     let local = shade(&s, &points, &m); // difuso + especular
     let thesis = local + ambient_light;
-    row.with("difuso + especular + ambiental sin tintar").near(
+    row.with("difuso + especular + ambiental sin teñir").near(
         thesis,
         Color::new(0.681310, 0.398468, 0.257046),
         EPS,
