@@ -9,6 +9,9 @@
 //! prácticas no se incluyen: son la página de documentación de cada *crate*
 //! (su `README.md`), y se prueban con `cargo test --doc -p <crate>`.
 
+#[doc = include_str!("libro/primeros-pasos.md")]
+pub mod primeros_pasos {}
+
 #[doc = include_str!("libro/erratas.md")]
 pub mod erratas {}
 

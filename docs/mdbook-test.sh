@@ -5,6 +5,7 @@
 # `mdbook test` sólo sabe pasar a rustdoc carpetas de bibliotecas (-L), no
 # `--extern`; con la edición 2024 un `use practica1_vector::…` no encuentra
 # el crate sin `--extern`. Este guion:
+#   0. escribe los capítulos de las prácticas con `cargo xtask libro`;
 #   1. compila el libro y sus dependencias en una carpeta aparte
 #      (target/mdbook), para que haya un solo ejemplar de cada crate;
 #   2. pone delante en el PATH un `rustdoc` que añade `--extern CRATE` por
@@ -15,6 +16,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# Los capítulos de las prácticas se escriben desde los README (y la galería
+# necesita sus imágenes): lo hace `cargo xtask libro`.
+cargo xtask libro > /dev/null
 cargo build --quiet -p docs --target-dir target/mdbook
 
 crates="practica1_vector practica2_color practica3_primitivas practica4_escena
