@@ -73,7 +73,10 @@ Uso:
       README las pistas de xtask/pistas.md.
   cargo xtask grafica [--tamano N] [--corridas R] [--referencia N]
       Mide cada método de muestreo y de recursión (un hilo, --release) y escribe
-      docs/libro/grafica/: datos.csv, grafica.svg, grafica-flip.svg y resumen.txt.
+      docs/libro/grafica/: datos.csv, resumen.txt y las gráficas (grafica.svg,
+      grafica-recursion.svg y sus versiones con FLIP).
+  cargo xtask grafica --desde-csv
+      No mide: vuelve a dibujar las gráficas con docs/libro/grafica/datos.csv.
 ";
 
 fn main() -> ExitCode {
