@@ -127,7 +127,7 @@ impl Rng {
 /// catálogo de errores de la Práctica IV (los textos entre comillas de sus
 /// pruebas), para injertarlas en otras escenas.
 pub fn line_pool() -> Vec<String> {
-    let catalogue = include_str!("../../practica4-escena/tests/errores.rs");
+    let catalogue = include_str!("../../practica4-escena/tests/varias/errores.rs");
     let quoted = catalogue
         .lines()
         .filter_map(|l| {

@@ -7,7 +7,7 @@ use approx::AbsDiffEq;
 ///
 /// Los cálculos de iluminación pueden pasar de 1 (dos luces sobre el mismo
 /// punto): el color sólo se recorta al convertirlo a 8 bits ([`Color::to_rgb8`]).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Clone, Copy, PartialEq, Default)]
 pub struct Color {
     /// Rojo.
     pub r: f64,
@@ -15,6 +15,19 @@ pub struct Color {
     pub g: f64,
     /// Azul.
     pub b: f64,
+}
+
+impl std::fmt::Debug for Color {
+    /// Como el `Debug` derivado, `Color { r: …, g: …, b: … }`, pero
+    /// siempre en una línea (también con `{:#?}`): así una prueba de
+    /// `proptest` que falla muestra su entrada en una línea por valor.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "Color {{ r: {:?}, g: {:?}, b: {:?} }}",
+            self.r, self.g, self.b
+        )
+    }
 }
 
 impl Color {
@@ -43,6 +56,8 @@ impl Color {
     /// calculado, y un error de cálculo menor que medio nivel mueve el canal
     /// a lo más un nivel (y sólo cerca de la frontera entre dos niveles).
     pub fn to_rgb8(self) -> [u8; 3] {
+        // `as u8` satura y convierte NaN en 0.
+        let channel = |v: f64| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
         [channel(self.r), channel(self.g), channel(self.b)]
     }
     // ANCHOR_END: to_rgb8
@@ -56,12 +71,6 @@ impl Color {
     pub fn max_channel(self) -> f64 {
         self.r.max(self.g).max(self.b)
     }
-}
-
-/// Un canal a 8 bits: recorte a [0, 1] y redondeo; NaN → 0.
-fn channel(v: f64) -> u8 {
-    // `as u8` satura y convierte NaN en 0.
-    (v.clamp(0.0, 1.0) * 255.0).round() as u8
 }
 
 // ANCHOR: operators

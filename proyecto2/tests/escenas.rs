@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use proyecto2::golden::check_golden;
+use proyecto2::golden::assert_golden;
 use proyecto2::{Camera, Color, Image, Oversampled, Raytracer, Scene, Vector3, parse_scene};
 
 fn escenas() -> PathBuf {
@@ -103,7 +103,7 @@ fn figura_3_5_6_implementacion_final_de_referencia() {
     assert!(image.data.iter().all(|c| c.is_finite()));
 
     // La esfera verde (3, 1.5, 0.8) queda a la IZQUIERDA y la roja (1, 3, 0.7)
-    // a la derecha; en la tesis la imagen sale al revés (fe de erratas §11, IV-4).
+    // a la derecha; en la tesis la imagen sale al revés (fe de erratas IV-4).
     let camera = &scene.camera;
     for (centre, left, is_colour) in [
         (
@@ -125,5 +125,5 @@ fn figura_3_5_6_implementacion_final_de_referencia() {
     }
 
     let golden = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden/figura-3.5.6.png");
-    check_golden(&image, &golden).unwrap();
+    assert_golden(&image, &golden);
 }
