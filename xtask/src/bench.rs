@@ -1,9 +1,11 @@
-//! `rendimiento`: el Apéndice 2 de la tesis, medido con el raytracer final.
+//! `rendimiento`: el Apéndice 2 de la tesis, medido con el raytracer final,
+//! al lado de POV-Ray (si está instalado) y con el dragón de Stanford
+//! completo (si están las mallas de `../shared/datos/mallas`).
 
 use std::fmt::Write as _;
 use std::fs;
-use std::path::Path;
-use std::process::Command;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
 use std::time::Instant;
 
 use crate::root;
@@ -15,6 +17,23 @@ const SCENES: &[&str] = &[
     "escenas/proyecto2-figura-3.5.6.txt",
 ];
 
+/// La escena del dragón completo (871 414 triángulos), visto entero a
+/// 1920×1200; se escribe junto a la malla descomprimida.
+const DRAGON_SCENE: &str = "\
+# El dragón de Stanford completo (871 414 triángulos), visto entero.
+# Escrita por `cargo xtask rendimiento`.
+image_size 1920 1200
+field_of_view 40
+depth 1
+oversampling 1
+camera_position 0.05 0.2 0.33
+camera_look -0.006 0.122 -0.005
+camera_up 0 1 0
+mesh 0 dragon.obj
+light point 0.5 1.0 1.0 1.0 1.0 1.0
+light ambient 0 0 0 0.15 0.15 0.15
+material 0.85 0.7 0.45 0.9 0.4 20 0 0 0
+";
 /// Los rayos primarios de una escena: ancho × alto × oversampling².
 fn primary_samples(text: &str) -> u64 {
     let (mut w, mut h, mut os) = (320u64, 240u64, 1u64);
@@ -58,8 +77,85 @@ fn machine() -> String {
     format!("{cpu}, {cores} hilos disponibles; {rustc}, perfil release")
 }
 
+/// El nombre de archivo de una ruta, para las tablas.
+fn file_name(path: &Path) -> String {
+    path.file_name()
+        .unwrap_or_default()
+        .to_string_lossy()
+        .into_owned()
+}
+
+/// Ejecuta `program` con `args` en `dir`, sin mostrar lo que escribe, y
+/// devuelve los segundos que tardó; un error si falla.
+fn timed(program: &Path, args: &[&str], dir: &Path) -> Result<f64, String> {
+    let start = Instant::now();
+    let status = Command::new(program)
+        .current_dir(dir)
+        .args(args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .map_err(|e| format!("no se pudo ejecutar {}: {e}", program.display()))?;
+    if !status.success() {
+        return Err(format!("{} {}: falló", program.display(), args.join(" ")));
+    }
+    Ok(start.elapsed().as_secs_f64())
+}
+
+/// Las líneas `clave=valor` que imprime un programa de `medidas`.
+fn key_values(program: &Path, args: &[&str], dir: &Path) -> Result<Vec<(String, f64)>, String> {
+    let output = Command::new(program)
+        .current_dir(dir)
+        .args(args)
+        .stderr(Stdio::null())
+        .output()
+        .map_err(|e| format!("no se pudo ejecutar {}: {e}", program.display()))?;
+    if !output.status.success() {
+        return Err(format!("{} {}: falló", program.display(), args.join(" ")));
+    }
+    Ok(String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .filter_map(|l| l.split_once('='))
+        .filter_map(|(k, v)| Some((k.to_string(), v.parse().ok()?)))
+        .collect())
+}
+
+fn value(values: &[(String, f64)], key: &str) -> f64 {
+    values
+        .iter()
+        .find(|(k, _)| k == key)
+        .map_or(f64::NAN, |(_, v)| *v)
+}
+
+/// `true` si `povray` está en el PATH.
+fn has_povray() -> bool {
+    Command::new("povray")
+        .arg("--version")
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .is_ok()
+}
+
+/// El tamaño de la imagen y el oversampling de una escena.
+fn image_and_oversampling(text: &str) -> (u64, u64, u64) {
+    let samples = primary_samples(text);
+    let (mut w, mut h) = (320u64, 240u64);
+    for line in text.lines() {
+        if let ["image_size" | "size", a, b, ..] = line.split_whitespace().collect::<Vec<_>>()[..] {
+            w = a.parse().unwrap_or(w);
+            h = b.parse().unwrap_or(h);
+        }
+    }
+    let os = ((samples / (w * h)) as f64).sqrt().round() as u64;
+    (w, h, os.max(1))
+}
+
 pub fn rendimiento(args: &[String]) -> Result<(), String> {
+    let root = root();
     let mut runs = 3;
+    let mut meshes = root.join("../shared/datos/mallas");
+    let mut povray = true;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -70,66 +166,90 @@ pub fn rendimiento(args: &[String]) -> Result<(), String> {
                     .filter(|v| *v > 0)
                     .ok_or("--repeticiones lleva un entero positivo")?;
             }
+            "--mallas" => {
+                meshes = PathBuf::from(it.next().ok_or("--mallas lleva una carpeta")?);
+            }
+            "--sin-povray" => povray = false,
             s => return Err(format!("opción desconocida «{s}»")),
         }
     }
-    let root = root();
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let status = Command::new(&cargo)
         .current_dir(&root)
-        .args(["build", "--release", "--quiet", "-p", "raytracer"])
+        .args([
+            "build",
+            "--release",
+            "--quiet",
+            "-p",
+            "raytracer",
+            "-p",
+            "medidas",
+        ])
         .status()
         .map_err(|e| format!("no se pudo ejecutar cargo: {e}"))?;
     if !status.success() {
-        return Err("no compila el raytracer en modo release".into());
+        return Err("no compilan el raytracer y las medidas en modo release".into());
     }
-    let exe = root.join("target/release/raytracer");
+    let bin = |name: &str| root.join("target/release").join(name);
+    let exe = bin("raytracer");
     let out_dir = root.join("target/rendimiento");
     fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
     let all = std::thread::available_parallelism().map_or(1, |n| n.get());
     let threads: Vec<usize> = if all > 1 { vec![1, all] } else { vec![1] };
+    let povray = povray && has_povray();
+
+    // El dragón completo, si están las mallas.
+    let mut scenes: Vec<PathBuf> = SCENES.iter().map(|s| root.join(s)).collect();
+    let dragon_gz = meshes.join("dragon.obj.gz");
+    let dragon = if dragon_gz.exists() {
+        let obj = out_dir.join("dragon.obj");
+        let (from, to) = (dragon_gz.to_string_lossy(), obj.to_string_lossy());
+        timed(&bin("desempacar"), &[&from, &to], &root)?;
+        let scene = out_dir.join("dragon-1920x1200.txt");
+        fs::write(&scene, DRAGON_SCENE).map_err(|e| format!("{}: {e}", scene.display()))?;
+        scenes.push(scene.clone());
+        Some(scene)
+    } else {
+        println!(
+            "(no está {}: las filas del dragón se omiten; usa --mallas CARPETA)",
+            dragon_gz.display()
+        );
+        None
+    };
 
     let mut table = String::from(
         "| escena | rayos primarios | hilos | tiempo (mediana) | rayos/s | rayos/s por hilo | aceleración |\n|---|---:|---:|---:|---:|---:|---:|\n",
     );
-    for scene in SCENES {
-        let text = fs::read_to_string(root.join(scene)).map_err(|e| format!("{scene}: {e}"))?;
+    let mut one_thread_time = Vec::new();
+    for scene in &scenes {
+        let text = fs::read_to_string(scene).map_err(|e| format!("{}: {e}", scene.display()))?;
         let samples = primary_samples(&text);
-        let mut one_thread = None;
+        let output = out_dir.join(format!(
+            "{}.png",
+            scene.file_stem().unwrap_or_default().to_string_lossy()
+        ));
+        let mut base = None;
         for &n in &threads {
+            let args = [
+                &*scene.to_string_lossy(),
+                "-o",
+                &*output.to_string_lossy(),
+                "--threads",
+                &n.to_string(),
+            ];
             let mut times = Vec::new();
             for _ in 0..runs {
-                let output = out_dir.join(format!(
-                    "{}.png",
-                    Path::new(scene)
-                        .file_stem()
-                        .unwrap_or_default()
-                        .to_string_lossy()
-                ));
-                let start = Instant::now();
-                let status = Command::new(&exe)
-                    .current_dir(&root)
-                    .arg(scene)
-                    .arg("-o")
-                    .arg(&output)
-                    .args(["--threads", &n.to_string()])
-                    .stderr(std::process::Stdio::null())
-                    .status()
-                    .map_err(|e| format!("no se pudo ejecutar {}: {e}", exe.display()))?;
-                if !status.success() {
-                    return Err(format!("{scene}: el raytracer falló"));
-                }
-                times.push(start.elapsed().as_secs_f64());
+                times.push(timed(&exe, &args, &root)?);
             }
             let t = median(times);
-            let base = *one_thread.get_or_insert(t);
+            let base = *base.get_or_insert(t);
+            if n == 1 {
+                one_thread_time.push((scene.clone(), t, output.clone()));
+            }
             let rate = samples as f64 / t;
             let row = format!(
                 "| `{}` | {} | {n} | {t:.3} s | {:.2} M | {:.2} M | {:.2}× |",
-                Path::new(scene)
-                    .file_name()
-                    .unwrap_or_default()
-                    .to_string_lossy(),
+                file_name(scene),
                 samples,
                 rate / 1e6,
                 rate / n as f64 / 1e6,
@@ -139,11 +259,130 @@ pub fn rendimiento(args: &[String]) -> Result<(), String> {
             let _ = writeln!(table, "{row}");
         }
     }
+
+    // Al lado de POV-Ray: la misma escena (medidas/a_povray), un hilo.
+    let mut peers = String::new();
+    if povray {
+        peers.push_str(
+            "| escena | programa | tiempo (mediana, 1 hilo) | muestras/s | diferencia con el cuaderno |\n|---|---|---:|---:|---|\n",
+        );
+        let chosen: Vec<&(PathBuf, f64, PathBuf)> = one_thread_time
+            .iter()
+            .filter(|(s, ..)| s.ends_with("apendice2-1920x1200.txt") || Some(s) == dragon.as_ref())
+            .collect();
+        for (scene, ours, our_png) in chosen {
+            let text = fs::read_to_string(scene).map_err(|e| e.to_string())?;
+            let samples = primary_samples(&text);
+            let (w, h, os) = image_and_oversampling(&text);
+            let stem = scene
+                .file_stem()
+                .unwrap_or_default()
+                .to_string_lossy()
+                .into_owned();
+            let pov = out_dir.join(format!("{stem}.pov"));
+            let pov_png = out_dir.join(format!("{stem}-povray.png"));
+            let (s, p) = (scene.to_string_lossy(), pov.to_string_lossy());
+            timed(&bin("a_povray"), &[&s, &p], &root)?;
+            let mut args = vec![
+                format!("+I{}", pov.display()),
+                format!("+O{}", pov_png.display()),
+                format!("+W{w}"),
+                format!("+H{h}"),
+                "+FN".into(),
+                "-D".into(),
+                "-V".into(),
+                "+WT1".into(),
+                "File_Gamma=1.0".into(),
+            ];
+            if os > 1 {
+                args.extend(["+AM1".into(), "+A0.0".into(), format!("+R{os}")]);
+            } else {
+                args.push("-A".into());
+            }
+            let args: Vec<&str> = args.iter().map(String::as_str).collect();
+            let mut times = Vec::new();
+            for _ in 0..runs {
+                times.push(timed(Path::new("povray"), &args, &root)?);
+            }
+            let theirs = median(times);
+            let diff = key_values(
+                &bin("comparar"),
+                &[&our_png.to_string_lossy(), &pov_png.to_string_lossy()],
+                &root,
+            )?;
+            let name = file_name(scene);
+            for (program, t, note) in [
+                ("cuaderno (`raytracer`)", *ours, "—".to_string()),
+                (
+                    "POV-Ray 3.7",
+                    theirs,
+                    format!(
+                        "RMSE {:.2} niveles; {:.2} % de los píxeles a más de 8",
+                        value(&diff, "rmse"),
+                        value(&diff, "lejanos_pct")
+                    ),
+                ),
+            ] {
+                let row = format!(
+                    "| `{name}` | {program} | {t:.3} s | {:.2} M | {note} |",
+                    samples as f64 / t / 1e6
+                );
+                println!("{row}");
+                let _ = writeln!(peers, "{row}");
+            }
+        }
+    } else {
+        peers.push_str(
+            "POV-Ray no está instalado en esta máquina (`apt-get install povray`): no se midió.\n",
+        );
+    }
+
+    // La malla grande: lectura, construcción de la BVH y rayos primarios.
+    let mut mesh_table = String::new();
+    if let Some(scene) = &dragon {
+        mesh_table.push_str(
+            "| escena | triángulos | lectura del OBJ | construcción (BVH) | rayos primarios, 1 hilo | pico de memoria |\n|---|---:|---:|---:|---:|---:|\n",
+        );
+        let mut samples = Vec::new();
+        for _ in 0..runs {
+            samples.push(key_values(
+                &bin("malla"),
+                &[&scene.to_string_lossy()],
+                &root,
+            )?);
+        }
+        let med = |key: &str| median(samples.iter().map(|v| value(v, key)).collect());
+        let row = format!(
+            "| `{}` | {:.0} | {:.2} s | {:.2} s | {:.2} M/s | {:.0} MiB |",
+            file_name(scene),
+            med("triangulos"),
+            med("lectura_s"),
+            med("construccion_s"),
+            med("mrayos_s"),
+            med("pico_mib")
+        );
+        println!("{row}");
+        mesh_table.push_str(&row);
+        mesh_table.push('\n');
+    }
+
     let page = format!(
         "<!-- Generado por `cargo xtask rendimiento`; no lo edites a mano. -->\n\n\
          Máquina: {}. Cada tiempo es la mediana de {runs} ejecuciones completas del\n\
-         programa `raytracer` (leer la escena, renderizar y escribir el PNG).\n\n{table}",
-        machine()
+         programa (leer la escena, renderizar y escribir el PNG).\n\n{table}\n\
+         **Al lado de POV-Ray**, con la misma escena traducida por\n\
+         `medidas/src/bin/a_povray.rs` (la misma cámara, las mismas muestras por\n\
+         píxel, un hilo):\n\n{peers}\n{}",
+        machine(),
+        if mesh_table.is_empty() {
+            String::new()
+        } else {
+            format!(
+                "**La malla grande** (`medidas/src/bin/malla.rs`: sólo el choque más\n\
+                 cercano de un rayo por píxel, sin sombrear; el pico de memoria es el\n\
+                 del proceso entero):\n\n{mesh_table}"
+            )
+        }
     );
     let dest = root.join("docs/libro/rendimiento-datos.md");
     fs::write(&dest, page).map_err(|e| format!("{}: {e}", dest.display()))?;

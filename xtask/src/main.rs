@@ -6,7 +6,8 @@
 //!   [--aislado]`: califica un taller (o una carpeta de talleres) con las
 //!   pruebas oficiales de este repositorio.
 //! - `cargo xtask verificar`: la comprobación de la integración continua.
-//! - `cargo xtask rendimiento`: el Apéndice 2 (tiempos con 1 hilo y con todos).
+//! - `cargo xtask rendimiento`: el Apéndice 2 (tiempos con 1 hilo y con todos,
+//!   al lado de POV-Ray, y el dragón completo).
 //! - `cargo xtask progreso [DIR]`: qué prácticas pasan, cuántas filas de cada
 //!   tabla y cuál es la siguiente región por escribir; `cargo xtask pista
 //!   REGIÓN` da sus pistas, de una en una.
@@ -76,9 +77,12 @@ Uso:
       Las pistas de una región (las de xtask/pistas.md), de la más suave a la
       más directa: NIVEL 1 (por omisión) da la primera, 2 las dos primeras…
       REGIÓN es su nombre (dot, cross, …) o crate/región (practica2-color/operators).
-  cargo xtask rendimiento [--repeticiones K]
-      El Apéndice 2: renderiza sus dos escenas y la del Proyecto II con 1 hilo y
-      con todos, y escribe la tabla de tiempos en docs/libro/rendimiento-datos.md.
+  cargo xtask rendimiento [--repeticiones K] [--mallas CARPETA] [--sin-povray]
+      El Apéndice 2: renderiza sus dos escenas, la del Proyecto II y el dragón
+      completo (de CARPETA/dragon.obj.gz; por omisión ../shared/datos/mallas)
+      con 1 hilo y con todos; mide POV-Ray con las mismas escenas si está
+      instalado, y la lectura, la BVH y los rayos primarios del dragón; escribe
+      las tablas en docs/libro/rendimiento-datos.md.
   cargo xtask libro
       Prepara el libro antes de mdbook build: copia las imágenes de referencia a
       docs/libro/galeria/, escribe los capítulos de las prácticas y pone en cada

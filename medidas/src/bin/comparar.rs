@@ -1,0 +1,40 @@
+//! `cargo run --release -p medidas --bin comparar -- A.png B.png`: cuánto
+//! difieren dos imágenes del mismo tamaño, en niveles de 8 bits: la raíz del
+//! error cuadrático medio (RMSE) y qué fracción de los píxeles difiere en
+//! más de 8 niveles en algún canal.
+
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let [a, b] = args.as_slice() else {
+        eprintln!("uso: comparar A.png B.png");
+        return ExitCode::from(2);
+    };
+    let open = |p: &str| image::open(p).map(|i| i.to_rgb8());
+    let (a, b) = match (open(a), open(b)) {
+        (Ok(a), Ok(b)) if a.dimensions() == b.dimensions() => (a, b),
+        (Ok(_), Ok(_)) => {
+            eprintln!("comparar: error: las imágenes no tienen el mismo tamaño");
+            return ExitCode::FAILURE;
+        }
+        (Err(e), _) | (_, Err(e)) => {
+            eprintln!("comparar: error: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let (mut sum, mut far) = (0.0f64, 0u64);
+    for (p, q) in a.pixels().zip(b.pixels()) {
+        let mut worst = 0;
+        for k in 0..3 {
+            let d = i32::from(p[k]) - i32::from(q[k]);
+            sum += f64::from(d * d);
+            worst = worst.max(d.abs());
+        }
+        far += u64::from(worst > 8);
+    }
+    let n = u64::from(a.width()) * u64::from(a.height());
+    println!("rmse={:.3}", (sum / (3 * n) as f64).sqrt());
+    println!("lejanos_pct={:.3}", 100.0 * far as f64 / n as f64);
+    ExitCode::SUCCESS
+}
