@@ -1,5 +1,9 @@
 #![doc = include_str!("../README.md")]
 
+use std::fmt::Write as _;
+
+use raytracer::{Color, FinalScene, LightType, Material, Object, Vector3};
+
 /// El pico de memoria residente de este proceso, en MiB (`VmHWM` de
 /// `/proc/self/status`), o `None` fuera de Linux.
 pub fn peak_memory_mib() -> Option<f64> {
@@ -7,4 +11,134 @@ pub fn peak_memory_mib() -> Option<f64> {
     let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
     let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
     Some(kib / 1024.0)
+}
+
+/// Cuánto difieren dos imágenes RGB de 8 bits del mismo tamaño: la raíz del
+/// error cuadrático medio por canal, en niveles, y el porcentaje de píxeles
+/// que difieren en más de 8 niveles en algún canal.
+pub fn difference(a: &image::RgbImage, b: &image::RgbImage) -> (f64, f64) {
+    let (mut sum, mut far) = (0.0f64, 0u64);
+    for (p, q) in a.pixels().zip(b.pixels()) {
+        let mut worst = 0;
+        for k in 0..3 {
+            let d = i32::from(p[k]) - i32::from(q[k]);
+            sum += f64::from(d * d);
+            worst = worst.max(d.abs());
+        }
+        far += u64::from(worst > 8);
+    }
+    let n = (u64::from(a.width()) * u64::from(a.height())).max(1);
+    ((sum / (3 * n) as f64).sqrt(), 100.0 * far as f64 / n as f64)
+}
+
+/// Un número con seis decimales a lo más (la cámara sale de una tangente,
+/// cuyo último bit puede cambiar de una plataforma a otra).
+fn num(x: f64) -> String {
+    let s = format!("{x:.6}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.into() }
+}
+
+fn v(p: Vector3) -> String {
+    format!("<{}, {}, {}>", num(p.x), num(p.y), num(p.z))
+}
+
+fn rgb(c: Color) -> String {
+    format!("<{}, {}, {}>", num(c.r), num(c.g), num(c.b))
+}
+
+/// El `texture` y el `interior` de un material.
+fn material(m: &Material) -> String {
+    let mut s = format!(
+        "texture {{ pigment {{ rgbt <{}, {}, {}, {}> }} finish {{ ambient 1 diffuse {} phong {} phong_size {} reflection {} }} }}",
+        m.color.r, m.color.g, m.color.b, m.transmit, m.diffuse, m.specular, m.shininess, m.reflect
+    );
+    if m.transmit > 0.0 && m.ior > 0.0 {
+        let _ = write!(s, " interior {{ ior {} }}", m.ior);
+    }
+    s
+}
+
+/// La escena `scene` en el lenguaje de escenas de POV-Ray 3.7 (ver
+/// `src/bin/a_povray.rs`).
+pub fn povray(scene: &FinalScene) -> String {
+    let c = &scene.camera;
+    let (w, h) = (c.width as f64, c.height as f64);
+    let forward = c.look.normalize();
+    let mut s =
+        String::from("// Escrito por medidas/a_povray a partir de una escena del cuaderno.\n");
+    let ambient = scene
+        .lights
+        .iter()
+        .filter(|l| l.kind == LightType::Ambient)
+        .fold(Color::BLACK, |a, l| a + l.color);
+    let _ = writeln!(
+        s,
+        "global_settings {{ max_trace_level {} ambient_light rgb {} assumed_gamma 1 }}",
+        scene.depth + 1,
+        rgb(ambient)
+    );
+    // POV-Ray: rayo = direction + x·right + y·up con x, y en [−½, ½] e y
+    // hacia arriba; `vver` de la tesis apunta hacia abajo en la imagen.
+    let _ = writeln!(
+        s,
+        "camera {{ perspective location {} direction {} right {} up {} }}",
+        v(c.position),
+        v(forward * c.f1),
+        v(c.vhor * w),
+        v(c.vver * -h)
+    );
+    for l in scene.lights.iter().filter(|l| l.kind == LightType::Point) {
+        let _ = writeln!(
+            s,
+            "light_source {{ {} color rgb {} }}",
+            v(l.position),
+            rgb(l.color)
+        );
+    }
+    let mat = |i: usize| scene.materials.get(i).map(material).unwrap_or_default();
+    for o in &scene.objects {
+        match o {
+            Object::Sphere(sp) => {
+                let _ = writeln!(
+                    s,
+                    "sphere {{ {}, {} {} }}",
+                    v(sp.center),
+                    sp.radius,
+                    mat(sp.material)
+                );
+            }
+            Object::Plane(p) => {
+                let _ = writeln!(
+                    s,
+                    "plane {{ {}, {} {} }}",
+                    v(p.normal),
+                    -p.distance,
+                    mat(p.material)
+                );
+            }
+        }
+    }
+    for t in &scene.triangles {
+        let _ = writeln!(
+            s,
+            "triangle {{ {}, {}, {} {} }}",
+            v(t.v0),
+            v(t.v1),
+            v(t.v2),
+            mat(t.material)
+        );
+    }
+    for m in &scene.meshes {
+        let _ = writeln!(s, "mesh2 {{\n  vertex_vectors {{ {},", m.positions.len());
+        for p in &m.positions {
+            let _ = writeln!(s, "    {},", v(*p));
+        }
+        let _ = writeln!(s, "  }}\n  face_indices {{ {},", m.triangles.len());
+        for [a, b, c] in &m.triangles {
+            let _ = writeln!(s, "    <{a}, {b}, {c}>,");
+        }
+        let _ = writeln!(s, "  }}\n  {}\n}}", mat(m.material));
+    }
+    s
 }

@@ -23,18 +23,8 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
-    let (mut sum, mut far) = (0.0f64, 0u64);
-    for (p, q) in a.pixels().zip(b.pixels()) {
-        let mut worst = 0;
-        for k in 0..3 {
-            let d = i32::from(p[k]) - i32::from(q[k]);
-            sum += f64::from(d * d);
-            worst = worst.max(d.abs());
-        }
-        far += u64::from(worst > 8);
-    }
-    let n = u64::from(a.width()) * u64::from(a.height());
-    println!("rmse={:.3}", (sum / (3 * n) as f64).sqrt());
-    println!("lejanos_pct={:.3}", 100.0 * far as f64 / n as f64);
+    let (rmse, far) = medidas::difference(&a, &b);
+    println!("rmse={rmse:.3}");
+    println!("lejanos_pct={far:.3}");
     ExitCode::SUCCESS
 }
