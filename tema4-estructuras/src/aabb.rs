@@ -37,18 +37,24 @@ impl Aabb {
         self.union(Aabb { lo: p, hi: p })
     }
 
-    /// La caja que contiene a las dos.
+    /// La caja que contiene a las dos. Con comparaciones simples en lugar de
+    /// `f64::min`/`f64::max` (que tratan NaN aparte y no se vectorizan): las
+    /// cajas no tienen NaN, y si `b` lo tuviera, se ignora igual que con
+    /// `min`/`max`.
+    #[inline]
     pub fn union(self, b: Aabb) -> Aabb {
+        let lo = |a: f64, b: f64| if b < a { b } else { a };
+        let hi = |a: f64, b: f64| if b > a { b } else { a };
         Aabb {
             lo: Vector3::new(
-                self.lo.x.min(b.lo.x),
-                self.lo.y.min(b.lo.y),
-                self.lo.z.min(b.lo.z),
+                lo(self.lo.x, b.lo.x),
+                lo(self.lo.y, b.lo.y),
+                lo(self.lo.z, b.lo.z),
             ),
             hi: Vector3::new(
-                self.hi.x.max(b.hi.x),
-                self.hi.y.max(b.hi.y),
-                self.hi.z.max(b.hi.z),
+                hi(self.hi.x, b.hi.x),
+                hi(self.hi.y, b.hi.y),
+                hi(self.hi.z, b.hi.z),
             ),
         }
     }
