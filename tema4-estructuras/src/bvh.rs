@@ -19,9 +19,10 @@ const TRAVERSAL_COST: f64 = 1.0;
 /// medianas (2³² primitivas).
 const STACK: usize = 80;
 
-/// Un nodo del árbol aplanado (48 + 8 bytes). El primer hijo de un nodo
-/// interior es el siguiente en el arreglo; `offset` es el segundo. En una
-/// hoja, `offset` es la primera primitiva y `count` cuántas.
+/// Un nodo del árbol de construcción (48 + 8 bytes). El primer hijo de un
+/// nodo interior es el siguiente en el arreglo; `offset` es el segundo. En
+/// una hoja, `offset` es la primera primitiva y `count` cuántas. Al terminar
+/// se convierte en [`Pair`]s, la forma en que se recorre.
 #[derive(Debug, Clone, Copy)]
 struct Node {
     bounds: Aabb,
@@ -29,11 +30,51 @@ struct Node {
     count: u32,
 }
 
+/// Un nodo interior tal como se recorre: las cajas de sus **dos hijos**
+/// juntas, eje por eje (`lo[k][c]` es el mínimo del hijo `c` en el eje `k`),
+/// para probar las dos con las mismas instrucciones (el compilador las
+/// vectoriza de dos en dos). Un hijo con `count[c] > 0` es una hoja con las
+/// primitivas `first[c]..first[c] + count[c]`; si no, es el nodo interior
+/// `first[c]` (112 bytes por nodo interior).
+#[derive(Debug, Clone, Copy)]
+struct Pair {
+    lo: [[f64; 2]; 3],
+    hi: [[f64; 2]; 3],
+    first: [u32; 2],
+    count: [u32; 2],
+}
+
+impl Pair {
+    /// La distancia a la que el rayo entra en cada hijo, si lo toca antes de
+    /// `t_max`: la prueba de losas de [`Aabb::entry`], con sus mismas
+    /// comparaciones (un NaN no recorta el intervalo).
+    #[inline(always)]
+    fn entries(&self, o: [f64; 3], inv: [f64; 3], t_max: f64) -> [Option<f64>; 2] {
+        let mut near = [0.0f64; 2];
+        let mut far = [t_max; 2];
+        for k in 0..3 {
+            for c in 0..2 {
+                let a = (self.lo[k][c] - o[k]) * inv[k];
+                let b = (self.hi[k][c] - o[k]) * inv[k];
+                let (a, b) = if a > b { (b, a) } else { (a, b) };
+                near[c] = if a > near[c] { a } else { near[c] };
+                far[c] = if b < far[c] { b } else { far[c] };
+            }
+        }
+        [0, 1].map(|c| (near[c] <= far[c]).then_some(near[c]))
+    }
+}
+
 /// Una BVH sobre cajas: guarda los nodos y el orden en que quedaron las
 /// primitivas (las de cada hoja, contiguas).
 #[derive(Debug, Clone)]
 pub struct Bvh {
-    nodes: Vec<Node>,
+    /// Los nodos interiores; el 0 es la raíz (si la raíz no es una hoja).
+    pairs: Vec<Pair>,
+    /// La caja de la raíz.
+    root: Aabb,
+    /// Si la raíz es una hoja: sus primitivas (todas).
+    root_leaf: Option<u32>,
     /// `order[i]`: qué caja de la entrada está en la posición `i`.
     pub order: Vec<u32>,
 }
@@ -58,20 +99,33 @@ impl Bvh {
         if !boxes.is_empty() {
             b.node(&mut order, 0, 0);
         }
+        let nodes = b.nodes;
+        let root = nodes.first().map_or(Aabb::EMPTY, |n| n.bounds);
+        let root_leaf = match nodes.first() {
+            Some(n) if n.count > 0 => Some(n.count),
+            Some(_) => None,
+            None => Some(0),
+        };
+        let mut pairs = Vec::with_capacity(nodes.len() / 2 + 1);
+        if root_leaf.is_none() {
+            pair_up(&nodes, 0, &mut pairs);
+        }
         Bvh {
-            nodes: b.nodes,
+            pairs,
+            root,
+            root_leaf,
             order,
         }
     }
 
-    /// Cuántos nodos tiene.
+    /// Cuántos nodos tiene (interiores y hojas).
     pub fn node_count(&self) -> usize {
-        self.nodes.len()
+        2 * self.pairs.len() + 1
     }
 
     /// Los bytes que ocupa (nodos e índices).
     pub fn memory_bytes(&self) -> usize {
-        self.nodes.len() * std::mem::size_of::<Node>() + self.order.len() * 4
+        self.pairs.len() * std::mem::size_of::<Pair>() + self.order.len() * 4
     }
 
     /// El recorrido para el más cercano: de adelante hacia atrás (en cada
@@ -81,45 +135,50 @@ impl Bvh {
     /// devuelve la distancia del mejor choque hasta ahora.
     #[inline]
     pub fn closest(&self, ray: &Ray, mut best: f64, mut test: impl FnMut(usize) -> f64) {
-        let Some(root) = self.nodes.first() else {
-            return;
-        };
         let inv = inverse(ray);
         let o = ray.origin;
-        if root.bounds.entry(o, inv, best).is_none() {
+        if self.root.entry(o, inv, best).is_none() {
             return;
         }
-        let mut stack = [(0u32, 0.0f64); STACK];
+        if let Some(count) = self.root_leaf {
+            for i in 0..count as usize {
+                test(i);
+            }
+            return;
+        }
+        let (o, inv) = ([o.x, o.y, o.z], [inv.x, inv.y, inv.z]);
+        // La pila guarda (primero, cuántas, entrada): `cuántas` 0 es un nodo
+        // interior; si no, una hoja.
+        let mut stack = [(0u32, 0u32, 0.0f64); STACK];
         let mut top = 0;
-        let mut at = 0usize;
+        let mut current = (0u32, 0u32);
         loop {
-            let node = &self.nodes[at];
-            if node.count > 0 {
-                let start = node.offset as usize;
-                for i in start..start + node.count as usize {
+            let (first, count) = current;
+            if count > 0 {
+                let start = first as usize;
+                for i in start..start + count as usize {
                     best = test(i);
                 }
             } else {
-                let (a, b) = (at + 1, node.offset as usize);
-                let ea = self.nodes[a].bounds.entry(o, inv, best);
-                let eb = self.nodes[b].bounds.entry(o, inv, best);
-                match (ea, eb) {
-                    (Some(ta), Some(tb)) => {
-                        let (near, far, t_far) = if ta <= tb { (a, b, tb) } else { (b, a, ta) };
-                        stack[top] = (far as u32, t_far);
+                let node = &self.pairs[first as usize];
+                let child = |c: usize| (node.first[c], node.count[c]);
+                match node.entries(o, inv, best) {
+                    [Some(ta), Some(tb)] => {
+                        let (near, far, t_far) = if tb < ta { (1, 0, ta) } else { (0, 1, tb) };
+                        stack[top] = (node.first[far], node.count[far], t_far);
                         top += 1;
-                        at = near;
+                        current = child(near);
                         continue;
                     }
-                    (Some(_), None) => {
-                        at = a;
+                    [Some(_), None] => {
+                        current = child(0);
                         continue;
                     }
-                    (None, Some(_)) => {
-                        at = b;
+                    [None, Some(_)] => {
+                        current = child(1);
                         continue;
                     }
-                    (None, None) => {}
+                    [None, None] => {}
                 }
             }
             // El siguiente de la pila, si todavía puede tener algo más cerca.
@@ -128,9 +187,9 @@ impl Bvh {
                     return;
                 }
                 top -= 1;
-                let (next, entry) = stack[top];
+                let (first, count, entry) = stack[top];
                 if entry <= best {
-                    at = next as usize;
+                    current = (first, count);
                     break;
                 }
             }
@@ -142,34 +201,67 @@ impl Bvh {
     /// detenerse (el primer bloqueador opaco basta).
     #[inline]
     pub fn any(&self, ray: &Ray, mut test: impl FnMut(usize) -> bool) {
-        if self.nodes.is_empty() {
-            return;
-        }
         let inv = inverse(ray);
         let (o, t_max) = (ray.origin, ray.distance);
+        if self.root.entry(o, inv, t_max).is_none() {
+            return;
+        }
+        if let Some(count) = self.root_leaf {
+            for i in 0..count as usize {
+                if !test(i) {
+                    return;
+                }
+            }
+            return;
+        }
+        let (o, inv) = ([o.x, o.y, o.z], [inv.x, inv.y, inv.z]);
         let mut stack = [0u32; STACK];
         let mut top = 1;
         while top > 0 {
             top -= 1;
-            let at = stack[top] as usize;
-            let node = &self.nodes[at];
-            if node.bounds.entry(o, inv, t_max).is_none() {
-                continue;
-            }
-            if node.count > 0 {
-                let start = node.offset as usize;
-                for i in start..start + node.count as usize {
-                    if !test(i) {
-                        return;
-                    }
+            let node = &self.pairs[stack[top] as usize];
+            let t = node.entries(o, inv, t_max);
+            for (c, entry) in t.into_iter().enumerate() {
+                if entry.is_none() {
+                    continue;
                 }
-            } else {
-                stack[top] = node.offset;
-                stack[top + 1] = at as u32 + 1;
-                top += 2;
+                if node.count[c] > 0 {
+                    let start = node.first[c] as usize;
+                    for i in start..start + node.count[c] as usize {
+                        if !test(i) {
+                            return;
+                        }
+                    }
+                } else {
+                    stack[top] = node.first[c];
+                    top += 1;
+                }
             }
         }
     }
+}
+
+/// Convierte el nodo interior `at` del árbol de construcción (y los que
+/// cuelgan de él) en [`Pair`]s, y devuelve su índice.
+fn pair_up(nodes: &[Node], at: usize, pairs: &mut Vec<Pair>) -> u32 {
+    let me = pairs.len();
+    let children = [at + 1, nodes[at].offset as usize];
+    pairs.push(Pair {
+        lo: [0, 1, 2].map(|k| children.map(|c| axis(nodes[c].bounds.lo, k))),
+        hi: [0, 1, 2].map(|k| children.map(|c| axis(nodes[c].bounds.hi, k))),
+        first: [0; 2],
+        count: [0; 2],
+    });
+    for (slot, &c) in children.iter().enumerate() {
+        let (first, count) = if nodes[c].count > 0 {
+            (nodes[c].offset, nodes[c].count)
+        } else {
+            (pair_up(nodes, c, pairs), 0)
+        };
+        pairs[me].first[slot] = first;
+        pairs[me].count[slot] = count;
+    }
+    me as u32
 }
 
 impl Builder<'_> {
