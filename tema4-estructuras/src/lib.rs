@@ -2,12 +2,14 @@
 
 mod aabb;
 mod bvh;
+mod kdsah;
 mod kdtree;
 mod octree;
 mod world;
 
 pub use aabb::Aabb;
 pub use bvh::Bvh;
+pub use kdsah::KdSah;
 pub use kdtree::{KdNode, KdTree, distance2};
 pub use octree::{Octree, OctreeParams};
 pub use world::{

@@ -164,7 +164,8 @@ impl Octree {
     /// `true` la primera vez que el rayo `ray_id` llega a la primitiva `i`.
     /// Sólo ese rayo escribe su número, así que nunca se salta una primitiva
     /// que no probó; si otro hilo la marcó en medio, a lo sumo se prueba dos
-    /// veces (lo mismo da: la prueba es la misma).
+    /// veces (lo mismo da para el más cercano: la prueba es la misma; en las
+    /// sombras, [`crate::StructuredWorld`] cuenta cada objeto una vez).
     fn first_visit(&self, i: u32, ray_id: u64) -> bool {
         self.stamps[i as usize].swap(ray_id, Ordering::Relaxed) != ray_id
     }

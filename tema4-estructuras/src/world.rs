@@ -7,6 +7,7 @@ use tema1_mallas::{
 
 use crate::aabb::Aabb;
 use crate::bvh::Bvh;
+use crate::kdsah::KdSah;
 use crate::octree::{Octree, OctreeParams};
 
 /// Desde cuántas primitivas acotadas (esferas y triángulos) conviene la BVH
@@ -25,6 +26,8 @@ pub enum Structure {
     Octree(Option<OctreeParams>),
     /// La BVH con SAH por cubetas.
     Bvh,
+    /// El árbol k-d de primitivas con SAH por cubetas ([`KdSah`]).
+    KdTree,
 }
 
 impl Structure {
@@ -45,6 +48,7 @@ impl Structure {
             Structure::None => "fuerza bruta",
             Structure::Octree(_) => "octree",
             Structure::Bvh => "BVH",
+            Structure::KdTree => "árbol k-d",
         }
     }
 }
@@ -161,6 +165,7 @@ impl Best {
 enum Tree {
     Bvh(Bvh),
     Octree(Octree),
+    Kd(KdSah),
 }
 
 #[derive(Debug)]
@@ -195,7 +200,9 @@ impl<'a> StructuredWorld<'a> {
     pub fn new(brute: MeshWorld<'a>, structure: Structure) -> StructuredWorld<'a> {
         let index = match structure {
             Structure::None => None,
-            Structure::Bvh | Structure::Octree(_) => Some(Self::index(&brute, structure)),
+            Structure::Bvh | Structure::Octree(_) | Structure::KdTree => {
+                Some(Self::index(&brute, structure))
+            }
         };
         StructuredWorld {
             brute,
@@ -224,6 +231,7 @@ impl<'a> StructuredWorld<'a> {
                 + match &ix.tree {
                     Tree::Bvh(b) => b.memory_bytes(),
                     Tree::Octree(o) => o.memory_bytes(),
+                    Tree::Kd(k) => k.memory_bytes(),
                 }
         })
     }
@@ -248,6 +256,7 @@ impl<'a> StructuredWorld<'a> {
                 let params = params.unwrap_or_else(|| OctreeParams::for_boxes(&boxes));
                 (bounded, Tree::Octree(Octree::build(&boxes, params)))
             }
+            Structure::KdTree => (bounded, Tree::Kd(KdSah::build(&boxes))),
             _ => {
                 let bvh = Bvh::build(&boxes);
                 drop(boxes);
@@ -342,8 +351,8 @@ pub fn primitives(w: &MeshWorld<'_>) -> Vec<Primitive> {
     out
 }
 
-/// Las mallas que ya bloquearon un rayo de sombra (casi siempre ninguna o
-/// una: sin memoria dinámica hasta la quinta).
+/// Los objetos que ya bloquearon un rayo de sombra (casi siempre ninguno o
+/// uno: sin memoria dinámica hasta el quinto).
 #[derive(Default)]
 struct Seen {
     first: [usize; 4],
@@ -399,6 +408,7 @@ impl World for StructuredWorld<'_> {
         match &ix.tree {
             Tree::Bvh(b) => b.closest(r, best.t, |i| best.test(&prims[i], r)),
             Tree::Octree(o) => o.closest(r, best.t, |i| best.test(&prims[i], r)),
+            Tree::Kd(k) => k.closest(r, best.t, |i| best.test(&prims[i], r)),
         }
         let h = best.hit?;
         let hit = self.hit(ray, best.key, h);
@@ -419,8 +429,11 @@ impl World for StructuredWorld<'_> {
             if p.intersect(ray).is_none() {
                 return true;
             }
-            // Una malla es un objeto: su material cuenta una vez.
-            if matches!(p.shape, Shape::Mesh(_)) && !seen.insert(p.object()) {
+            // Una malla es un objeto: su material cuenta una vez. Y una
+            // primitiva copiada en varias hojas (octree, árbol k-d) también:
+            // el contador de marcos es compartido, y si otro hilo la marca
+            // entre dos hojas de este rayo, vuelve a llegar aquí.
+            if !seen.insert(p.object()) {
                 return true;
             }
             visit(self.material_of(p.object()))
@@ -434,6 +447,7 @@ impl World for StructuredWorld<'_> {
         match &ix.tree {
             Tree::Bvh(b) => b.any(ray, |i| check(&prims[i])),
             Tree::Octree(o) => o.any(ray, |i| check(&prims[i])),
+            Tree::Kd(k) => k.any(ray, |i| check(&prims[i])),
         }
     }
 }

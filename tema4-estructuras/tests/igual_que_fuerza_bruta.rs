@@ -98,6 +98,7 @@ fn parts() -> impl Strategy<Value = Parts> {
 fn structures() -> Vec<Structure> {
     vec![
         Structure::Bvh,
+        Structure::KdTree,
         Structure::Octree(None),
         // Un octree profundo, de hojas chicas: muchas primitivas copiadas.
         Structure::Octree(Some(OctreeParams {

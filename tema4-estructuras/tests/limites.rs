@@ -5,8 +5,8 @@ use tema4_estructuras::{
     Mesh, MeshWorld, Object, Ray, Sphere, Structure, StructuredWorld, Vector3, World, practica4,
 };
 
-fn all_structures() -> [Structure; 2] {
-    [Structure::Bvh, Structure::Octree(None)]
+fn all_structures() -> [Structure; 3] {
+    [Structure::Bvh, Structure::KdTree, Structure::Octree(None)]
 }
 
 /// Rayos desde varios puntos hacia el origen y en los ejes.
@@ -148,5 +148,118 @@ fn una_rejilla_de_cien_mil_triangulos_construye_y_acota_la_memoria() {
         let ray = Ray::new(Vector3::new(10.3, 20.7, 5.0), Vector3::new(0.1, 0.2, -1.0));
         let (mut a, mut b) = (ray, ray);
         assert_eq!(world.closest_hit(&mut b), brute.closest_hit(&mut a));
+    }
+}
+
+/// Un rayo que otro hilo traza en medio (aquí, dentro de `visit`) marca las
+/// mismas primitivas en el contador de marcos compartido: la esfera grande,
+/// copiada en varias hojas, vuelve a aparecer en la hoja siguiente del rayo
+/// de sombra. Aun así cuenta una vez, como en la fuerza bruta.
+#[test]
+fn un_rayo_trazado_en_medio_no_repite_bloqueadores() {
+    let mut base = practica4::Scene::default();
+    base.materials = vec![
+        tema4_estructuras::Material::default(),
+        tema4_estructuras::Material {
+            transmit: 0.5,
+            ..tema4_estructuras::Material::default()
+        },
+    ];
+    // La esfera grande (material 1) y una rejilla de esferas chicas a su
+    // alrededor, para que los cortes la atraviesen.
+    let mut objects = vec![Object::Sphere(Sphere::new(1, Vector3::ZERO, 3.0).unwrap())];
+    for i in -6..=6 {
+        for j in -6..=6 {
+            let c = Vector3::new(f64::from(i), f64::from(j), 5.0);
+            objects.push(Object::Sphere(Sphere::new(0, c, 0.2).unwrap()));
+        }
+    }
+    // Y esferas chicas en las esquinas de su caja (fuera de ella).
+    for x in [-2.8, 2.8] {
+        for y in [-2.8, 2.8] {
+            for z in [-2.8, 2.8] {
+                let c = Vector3::new(x, y, z);
+                objects.push(Object::Sphere(Sphere::new(0, c, 0.1).unwrap()));
+            }
+        }
+    }
+    base.objects = objects;
+    let brute = MeshWorld {
+        base: &base,
+        triangles: &[],
+        meshes: &[],
+    };
+    for structure in [Structure::KdTree, Structure::Octree(None), Structure::Bvh] {
+        let world = StructuredWorld::new(brute, structure);
+        for k in 0..40 {
+            let y = -2.5 + 0.125 * f64::from(k);
+            let shadow = Ray::new(Vector3::new(-10.0, y, 0.3), Vector3::X);
+            let mut expected = Vec::new();
+            brute.for_each_blocker(&shadow, &mut |m| {
+                expected.push(m);
+                true
+            });
+            let mut obtained = Vec::new();
+            world.for_each_blocker(&shadow, &mut |m| {
+                obtained.push(m);
+                // El «otro hilo»: un rayo que también cruza la esfera grande.
+                let mut other = Ray::new(Vector3::new(0.0, 0.0, -10.0), Vector3::Z);
+                world.closest_hit(&mut other);
+                true
+            });
+            expected.sort_unstable();
+            obtained.sort_unstable();
+            assert_eq!(
+                obtained,
+                expected,
+                "{}: bloqueadores del rayo {shadow:?}",
+                structure.name()
+            );
+        }
+    }
+}
+
+/// Muchas primitivas (más de las que el árbol k-d corta con el barrido
+/// exacto, así que también prueba los planos de cubeta): el mismo choque que
+/// la fuerza bruta en rayos al azar.
+#[test]
+fn dos_mil_esferas_al_azar_dan_lo_mismo_que_la_fuerza_bruta() {
+    let mut seed = 11u64;
+    let mut next = move || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut base = practica4::Scene::default();
+    base.objects = (0..2000)
+        .map(|_| {
+            let c = Vector3::new(next(), next(), next()) * 40.0 - Vector3::new(20.0, 20.0, 20.0);
+            Object::Sphere(Sphere::new(0, c, 0.1 + 1.5 * next() * next()).unwrap())
+        })
+        .collect();
+    let brute = MeshWorld {
+        base: &base,
+        triangles: &[],
+        meshes: &[],
+    };
+    let rays: Vec<Ray> = (0..400)
+        .map(|_| {
+            let o = Vector3::new(next(), next(), next()) * 60.0 - Vector3::new(30.0, 30.0, 30.0);
+            let d = Vector3::new(next(), next(), next()) - Vector3::new(0.5, 0.5, 0.5);
+            Ray::new(o, d)
+        })
+        .collect();
+    for structure in all_structures() {
+        let world = StructuredWorld::new(brute, structure);
+        for ray in &rays {
+            let (mut a, mut b) = (*ray, *ray);
+            assert_eq!(
+                world.closest_hit(&mut b),
+                brute.closest_hit(&mut a),
+                "{}: {ray:?}",
+                structure.name()
+            );
+        }
     }
 }
