@@ -20,8 +20,12 @@ use crate::aabb::{Aabb, axis, inverse};
 const BINS: usize = 32;
 /// Hasta cuántas primitivas un nodo prueba todos los bordes de sus cajas.
 const EXACT_BELOW: usize = 512;
-/// El costo de bajar un nivel (`K_T` de Wald y Havran).
-const TRAVERSAL_COST: f64 = 15.0;
+/// El costo de bajar un nivel (`K_T`). El artículo usa 15 con
+/// `K_I = 20`; aquí bajar un nivel cuesta más (el margen del plano, en
+/// `f64`), y con 30 los árboles salen más chicos e igual de rápidos
+/// (probados 6, 15, 30, 45, 60 y 80 en la gráfica del libro: entre 15 y 60
+/// las diferencias quedan dentro del ruido).
+const TRAVERSAL_COST: f64 = 30.0;
 /// El costo de probar una primitiva (`K_I`).
 const INTERSECT_COST: f64 = 20.0;
 /// El premio por cortar espacio vacío: el costo de un corte que deja un lado
@@ -42,18 +46,47 @@ const MIN_CHILD_FRACTION: f64 = 1e-6;
 /// La profundidad más grande que se permite, para cualquier `N`.
 const MAX_DEPTH: usize = 60;
 
-/// Un nodo del árbol aplanado. En uno interior, `axis` es 0, 1 o 2, el hijo
-/// de abajo (`< split`) es el siguiente nodo y `a` es el de arriba; en una
-/// hoja, `axis` es 3 y sus primitivas son `refs[a..a + b]`.
+/// Cuántas referencias por primitiva pueden guardar las hojas, a lo sumo
+/// (ver [`KdSah::build`]).
+const REFS_PER_PRIMITIVE: usize = 16;
+
+/// Un nodo del árbol aplanado (16 bytes). En uno interior, `tag` es el eje
+/// (0, 1 o 2), el hijo de abajo es el siguiente nodo y `a` es el de arriba;
+/// en una hoja, `tag` es `LEAF + n` y sus `n` primitivas son
+/// `refs[a..a + n]`.
 #[derive(Debug, Clone, Copy)]
 struct KdSahNode {
     split: f64,
-    axis: u32,
     a: u32,
-    b: u32,
+    tag: u32,
 }
 
 const LEAF: u32 = 3;
+
+impl KdSahNode {
+    fn leaf(start: usize, count: usize) -> KdSahNode {
+        KdSahNode {
+            split: 0.0,
+            a: start as u32,
+            tag: LEAF + count as u32,
+        }
+    }
+
+    fn is_leaf(&self) -> bool {
+        self.tag >= LEAF
+    }
+
+    /// El eje de un nodo interior.
+    fn axis(&self) -> usize {
+        self.tag as usize
+    }
+
+    /// Las primitivas de una hoja (índices en `refs`).
+    fn range(&self) -> std::ops::Range<usize> {
+        let start = self.a as usize;
+        start..start + (self.tag - LEAF) as usize
+    }
+}
 
 /// El árbol k-d con SAH sobre cajas. Una primitiva que cruza un plano de
 /// corte va a los dos lados; el contador de marcos del octree
@@ -69,10 +102,6 @@ pub struct KdSah {
     /// El número del siguiente rayo.
     rays: AtomicU64,
     max_depth: usize,
-    /// Las referencias que todavía esperan hoja (en nodos por construir).
-    pending: usize,
-    /// Lo más que pueden sumar las hojas (ver [`KdSah::build`]).
-    budget: usize,
 }
 
 /// `true` si la caja `b` va abajo del plano `s` del eje `k`: si empieza antes
@@ -93,9 +122,13 @@ impl KdSah {
     /// `8 + 1.3·log₂ N` (la regla de pbrt), así que termina aunque todas las
     /// cajas coincidan; un nodo es hoja si la SAH dice que probar todas sus
     /// primitivas cuesta menos que cualquier corte, o si el corte no separa
-    /// nada. Como en el octree, las hojas no suman más de `8·N + 1024`
-    /// referencias: un corte que pasaría de ahí no se hace (la memoria queda
-    /// lineal en `N` pase lo que pase).
+    /// nada. Las hojas no suman más de `16·N + 1024` referencias (la memoria
+    /// queda lineal en `N` pase lo que pase): cada nodo recibe una parte de
+    /// ese presupuesto en proporción a sus primitivas, la reparte así entre
+    /// sus hijos y no corta si los dos hijos juntos pasarían de su parte. Un
+    /// presupuesto global se gastaría en los primeros nodos construidos y
+    /// dejaría hojas de miles de primitivas en los últimos (con el dragón de
+    /// 11 102 triángulos y 8 referencias por triángulo, una de 1 874).
     pub fn build(boxes: &[Aabb]) -> KdSah {
         let n = boxes.len().max(1) as f64;
         let max_depth = ((8.0 + 1.3 * n.log2()).round() as usize).min(MAX_DEPTH);
@@ -107,26 +140,28 @@ impl KdSah {
             stamps: (0..boxes.len()).map(|_| AtomicU64::new(0)).collect(),
             rays: AtomicU64::new(1),
             max_depth,
-            pending: boxes.len(),
-            budget: 8 * boxes.len() + 1024,
         };
         if !boxes.is_empty() {
             let all: Vec<u32> = (0..boxes.len() as u32).collect();
-            tree.node(boxes, bounds, all, 0);
+            let budget = REFS_PER_PRIMITIVE * boxes.len() + 1024;
+            tree.node(boxes, bounds, all, budget, 0);
         }
         tree
     }
 
-    /// Construye el nodo de caja `cell` con las primitivas `items` y
-    /// devuelve su índice.
-    fn node(&mut self, boxes: &[Aabb], cell: Aabb, items: Vec<u32>, depth: usize) -> usize {
+    /// Construye el nodo de caja `cell` con las primitivas `items`, cuyas
+    /// hojas pueden guardar a lo sumo `budget` referencias (al menos
+    /// `items.len()`), y devuelve su índice.
+    fn node(
+        &mut self,
+        boxes: &[Aabb],
+        cell: Aabb,
+        items: Vec<u32>,
+        budget: usize,
+        depth: usize,
+    ) -> usize {
         let at = self.nodes.len();
-        self.nodes.push(KdSahNode {
-            split: 0.0,
-            axis: LEAF,
-            a: 0,
-            b: 0,
-        });
+        self.nodes.push(KdSahNode::leaf(0, 0));
         let split = if depth < self.max_depth && items.len() > 1 {
             best_split(boxes, &cell, &items)
         } else {
@@ -146,30 +181,27 @@ impl KdSah {
                 .collect();
             // Un corte que no separa nada no progresa; uno que pasa del
             // presupuesto de referencias tampoco se hace.
-            // (Cada caja va al menos a un lado: la resta no se desborda.)
             let separates = left.len() < items.len() || right.len() < items.len();
-            let total = self.refs.len() + self.pending + left.len() + right.len() - items.len();
-            (separates && total <= self.budget).then_some((k, s, left, right))
+            (separates && left.len() + right.len() <= budget).then_some((k, s, left, right))
         });
         let Some((k, s, left, right)) = parts else {
-            self.nodes[at].a = self.refs.len() as u32;
-            self.nodes[at].b = items.len() as u32;
-            self.pending -= items.len();
+            self.nodes[at] = KdSahNode::leaf(self.refs.len(), items.len());
             self.refs.extend(items);
             return at;
         };
-        self.pending = self.pending + left.len() + right.len() - items.len();
         drop(items);
+        // Cada hijo recibe al menos sus primitivas: `budget ≥ l + r`.
+        let (l, r) = (left.len(), right.len());
+        let budget_below = (budget as u128 * l as u128 / (l + r) as u128) as usize;
         let (mut below, mut above) = (cell, cell);
         set_axis(&mut below.hi, k, s);
         set_axis(&mut above.lo, k, s);
-        self.node(boxes, below, left, depth + 1);
-        let second = self.node(boxes, above, right, depth + 1);
+        self.node(boxes, below, left, budget_below, depth + 1);
+        let second = self.node(boxes, above, right, budget - budget_below, depth + 1);
         self.nodes[at] = KdSahNode {
             split: s,
-            axis: k as u32,
             a: second as u32,
-            b: 0,
+            tag: k as u32,
         };
         at
     }
@@ -184,7 +216,7 @@ impl KdSah {
         let mut depth = vec![0usize; self.nodes.len()];
         let mut deepest = 0;
         for (i, node) in self.nodes.iter().enumerate() {
-            if node.axis == LEAF {
+            if node.is_leaf() {
                 deepest = deepest.max(depth[i]);
             } else {
                 depth[i + 1] = depth[i] + 1;
@@ -215,10 +247,21 @@ impl KdSah {
         self.rays.fetch_add(1, Ordering::Relaxed)
     }
 
-    /// `true` la primera vez que el rayo `ray_id` llega a la primitiva `i`
-    /// (como en el octree).
+    /// `true` la primera vez que el rayo `ray_id` llega a la primitiva `i`.
+    /// Como en el octree, sólo ese rayo escribe su número (los números no se
+    /// repiten: [`AtomicU64::fetch_add`]), así que nunca se salta una
+    /// primitiva que no probó; si otro hilo la marca en medio, se prueba otra
+    /// vez (para el más cercano da lo mismo; en las sombras,
+    /// [`crate::StructuredWorld`] cuenta cada objeto una vez). Por eso basta
+    /// leer y escribir por separado: un `swap` es una instrucción con
+    /// candado (`xchg`), varias veces más cara, y no da más garantías aquí.
     fn first_visit(&self, i: u32, ray_id: u64) -> bool {
-        self.stamps[i as usize].swap(ray_id, Ordering::Relaxed) != ray_id
+        let stamp = &self.stamps[i as usize];
+        if stamp.load(Ordering::Relaxed) == ray_id {
+            return false;
+        }
+        stamp.store(ray_id, Ordering::Relaxed);
+        true
     }
 
     /// El más cercano, de adelante hacia atrás: el rayo recorre el
@@ -273,16 +316,15 @@ impl KdSah {
         let (mut at, mut t_min, mut t_max) = (0usize, t_root, best);
         loop {
             let node = &self.nodes[at];
-            if node.axis == LEAF {
-                let start = node.a as usize;
-                for &i in &self.refs[start..start + node.b as usize] {
+            if node.is_leaf() {
+                for &i in &self.refs[node.range()] {
                     match leaf(i, best) {
                         Some(t) => best = t,
                         None => return,
                     }
                 }
             } else {
-                let k = node.axis as usize;
+                let k = node.axis();
                 let (ok, dk, ik) = (axis(o, k), axis(ray.direction, k), axis(inv, k));
                 let t_split = (node.split - ok) * ik;
                 let below_first = ok < node.split || (ok == node.split && dk <= 0.0);
@@ -562,11 +604,10 @@ mod tests {
         let mut stack = vec![(0usize, tree.bounds)];
         while let Some((at, cell)) = stack.pop() {
             let node = tree.nodes[at];
-            if node.axis == LEAF {
-                let start = node.a as usize;
-                out.push((cell, tree.refs[start..start + node.b as usize].to_vec()));
+            if node.is_leaf() {
+                out.push((cell, tree.refs[node.range()].to_vec()));
             } else {
-                let k = node.axis as usize;
+                let k = node.axis();
                 let (mut below, mut above) = (cell, cell);
                 set_axis(&mut below.hi, k, node.split);
                 set_axis(&mut above.lo, k, node.split);
@@ -644,7 +685,7 @@ mod tests {
             })
             .collect();
         let tree = KdSah::build(&boxes);
-        assert!(tree.reference_count() <= 8 * n + 1024);
+        assert!(tree.reference_count() <= REFS_PER_PRIMITIVE * n + 1024);
         assert!(tree.depth() <= tree.max_depth());
         let mut seen = vec![false; n];
         for (_, items) in leaves(&tree) {
@@ -669,8 +710,8 @@ mod tests {
             .collect();
         let tree = KdSah::build(&boxes);
         let mut checked = 0;
-        for node in tree.nodes.iter().filter(|n| n.axis != LEAF) {
-            let k = node.axis as usize;
+        for node in tree.nodes.iter().filter(|n| !n.is_leaf()) {
+            let k = node.axis();
             for (i, b) in boxes.iter().enumerate() {
                 if axis(b.lo, k) != node.split {
                     continue;
