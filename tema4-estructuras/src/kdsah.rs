@@ -102,6 +102,10 @@ pub struct KdSah {
     /// El número del siguiente rayo.
     rays: AtomicU64,
     max_depth: usize,
+    /// `order[i]`: qué caja de la entrada es la primitiva `i` del árbol. Se
+    /// numeran en el orden en que aparecen en las hojas, como en la BVH:
+    /// las de una hoja quedan juntas en la memoria.
+    pub order: Vec<u32>,
 }
 
 /// `true` si la caja `b` va abajo del plano `s` del eje `k`: si empieza antes
@@ -140,12 +144,25 @@ impl KdSah {
             stamps: (0..boxes.len()).map(|_| AtomicU64::new(0)).collect(),
             rays: AtomicU64::new(1),
             max_depth,
+            order: Vec::with_capacity(boxes.len()),
         };
         if !boxes.is_empty() {
             let all: Vec<u32> = (0..boxes.len() as u32).collect();
             let budget = REFS_PER_PRIMITIVE * boxes.len() + 1024;
             tree.node(boxes, bounds, all, budget, 0);
         }
+        // Cada caja está en alguna hoja (cada corte la manda al menos a un
+        // lado): se renumeran por su primera aparición.
+        let mut position = vec![u32::MAX; boxes.len()];
+        for r in &mut tree.refs {
+            let p = &mut position[*r as usize];
+            if *p == u32::MAX {
+                *p = tree.order.len() as u32;
+                tree.order.push(*r);
+            }
+            *r = *p;
+        }
+        debug_assert_eq!(tree.order.len(), boxes.len());
         tree
     }
 
@@ -241,6 +258,7 @@ impl KdSah {
         self.nodes.len() * std::mem::size_of::<KdSahNode>()
             + self.refs.len() * 4
             + self.stamps.len() * 8
+            + self.order.len() * 4
     }
 
     fn next_ray(&self) -> u64 {
@@ -269,7 +287,8 @@ impl KdSah {
     /// dónde cruza el plano, se baja primero al hijo del lado del origen y
     /// el otro se guarda con el resto del intervalo. Un nodo guardado que
     /// empieza más lejos que el mejor choque no se abre (salida temprana).
-    /// `test(i)` prueba la primitiva `i` y devuelve la mejor distancia.
+    /// `test(i)` prueba la primitiva `i` (la caja `order[i]` de la entrada) y
+    /// devuelve la mejor distancia.
     pub fn closest(&self, ray: &Ray, mut best: f64, mut test: impl FnMut(usize) -> f64) {
         let id = self.next_ray();
         self.walk(ray, best, |i, _| {
@@ -311,6 +330,14 @@ impl KdSah {
         let Some(t_root) = self.bounds.entry(o, inv, best) else {
             return;
         };
+        // Por eje, en arreglos de cuatro: `k & 3` indexa sin `match` ni
+        // revisión de límites.
+        let d = ray.direction;
+        let (oa, da, ia) = (
+            [o.x, o.y, o.z, 0.0],
+            [d.x, d.y, d.z, 0.0],
+            [inv.x, inv.y, inv.z, 0.0],
+        );
         let mut stack = [(0u32, 0.0f64, 0.0f64); MAX_DEPTH + 2];
         let mut top = 0;
         let (mut at, mut t_min, mut t_max) = (0usize, t_root, best);
@@ -324,8 +351,8 @@ impl KdSah {
                     }
                 }
             } else {
-                let k = node.axis();
-                let (ok, dk, ik) = (axis(o, k), axis(ray.direction, k), axis(inv, k));
+                let k = node.axis() & 3;
+                let (ok, dk, ik) = (oa[k], da[k], ia[k]);
                 let t_split = (node.split - ok) * ik;
                 let below_first = ok < node.split || (ok == node.split && dk <= 0.0);
                 let (near, far) = if below_first {
@@ -605,7 +632,10 @@ mod tests {
         while let Some((at, cell)) = stack.pop() {
             let node = tree.nodes[at];
             if node.is_leaf() {
-                out.push((cell, tree.refs[node.range()].to_vec()));
+                let inputs = tree.refs[node.range()]
+                    .iter()
+                    .map(|&i| tree.order[i as usize]);
+                out.push((cell, inputs.collect()));
             } else {
                 let k = node.axis();
                 let (mut below, mut above) = (cell, cell);
@@ -729,7 +759,7 @@ mod tests {
                     let ray = Ray::from_unit(o, d);
                     let mut found = false;
                     tree.any(&ray, |p| {
-                        found |= p == i;
+                        found |= tree.order[p] as usize == i;
                         true
                     });
                     assert!(found, "la caja {i} no se visitó con {ray:?}");

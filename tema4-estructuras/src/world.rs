@@ -173,7 +173,8 @@ struct Index {
     /// Lo que no tiene caja finita (los planos, algo con coordenadas
     /// infinitas): se prueba siempre, antes del árbol.
     unbounded: Vec<Primitive>,
-    /// Lo que está en el árbol (en el orden de la BVH, si es una).
+    /// Lo que está en el árbol (en el orden de la BVH o del árbol k-d, si es
+    /// uno de ellos).
     primitives: Vec<Primitive>,
     tree: Tree,
 }
@@ -256,7 +257,12 @@ impl<'a> StructuredWorld<'a> {
                 let params = params.unwrap_or_else(|| OctreeParams::for_boxes(&boxes));
                 (bounded, Tree::Octree(Octree::build(&boxes, params)))
             }
-            Structure::KdTree => (bounded, Tree::Kd(KdSah::build(&boxes))),
+            Structure::KdTree => {
+                let kd = KdSah::build(&boxes);
+                drop(boxes);
+                let ordered = kd.order.iter().map(|&i| bounded[i as usize]).collect();
+                (ordered, Tree::Kd(kd))
+            }
             _ => {
                 let bvh = Bvh::build(&boxes);
                 drop(boxes);
