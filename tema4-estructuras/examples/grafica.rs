@@ -4,18 +4,31 @@
 //! escena (las de la tesis, la sphereflake de Haines de niveles 1 a 5, la
 //! tetera, el conejo y el dragón de `tema1-mallas/datos/`, y las mallas que
 //! se den en la línea de órdenes) y cada estructura (ninguna, el octree de
-//! la tesis, la BVH), el tiempo de construcción, la memoria de la estructura
-//! y los rayos primarios por segundo en un hilo (sólo `closest_hit`). Escribe
-//! `docs/libro/estructuras/datos.csv` y `grafica.svg`.
+//! la tesis, la BVH, el árbol k-d con SAH), el tiempo de construcción, la
+//! memoria de la estructura y los rayos primarios por segundo en un hilo
+//! (sólo `closest_hit`). En las mallas, además, la BVH de una biblioteca:
+//! la CWBVH de [`obvhs`] (ocho hijos por nodo, comprimida, prueba de nodos
+//! con SIMD, en `f32`), construida con `medium_build` y recorrida con los
+//! mismos rayos; sus distancias se comparan con las nuestras. Escribe
+//! `docs/libro/estructuras/datos.csv`, `obvhs.csv` y `grafica.svg`.
 //!
-//! La fuerza bruta y el octree se miden sólo hasta un tiempo fijo por escena
-//! (los rayos que quepan en ~0.3 s, al menos 16): con 10⁵ primitivas un rayo
-//! sin estructura tarda milisegundos.
+//! Cada medición recorre los 65 536 rayos una y otra vez durante un tiempo
+//! fijo y da la pasada más rápida (la que menos sufrió lo que corra en los
+//! otros núcleos): 1 s la BVH, el árbol k-d y obvhs; 0.3 s la fuerza bruta y
+//! el octree, que con 10⁵ primitivas no terminan ni una pasada (sin
+//! estructura, un rayo tarda milisegundos) y se miden con los rayos que
+//! quepan, al menos 16.
 
 use std::fmt::Write as _;
 use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::time::Instant;
+use std::time::{Duration, Instant};
+
+use glam::Vec3A;
+use obvhs::BvhBuildParams;
+use obvhs::cwbvh::builder::build_cwbvh_from_tris;
+use obvhs::ray::{Ray as ORay, RayHit};
+use obvhs::triangle::Triangle as OTriangle;
 
 use tema4_estructuras::{
     Mesh, MeshWorld, Object, Placement, Ray, Scene, Sphere, Structure, StructuredWorld, Vector3,
@@ -109,34 +122,67 @@ fn camera_rays(lo: Vector3, hi: Vector3) -> Vec<Ray> {
     rays
 }
 
-/// Millones de rayos por segundo de `world` con los rayos `rays` (los que
-/// quepan en `budget` segundos, al menos 16), y cuántos tocaron algo.
+/// Millones de rayos por segundo de `world` con los rayos `rays` (ver
+/// [`rate`]).
 fn trace_rate(world: &dyn World, rays: &[Ray], budget: f64) -> f64 {
+    rate(rays, budget, |r| {
+        let mut r = *r;
+        world.closest_hit(&mut r).is_some()
+    })
+}
+
+/// Millones de rayos por segundo de `cast` (que dice si el rayo chocó): se
+/// recorren los rayos una y otra vez durante `budget` segundos (al menos
+/// 16 rayos) y se da la pasada más rápida. Con el otro núcleo ocupado, la
+/// mejor pasada es la que menos interrupciones sufrió; una estructura lenta
+/// (la fuerza bruta) no termina ni una pasada y se mide con los rayos que
+/// quepan.
+fn rate(rays: &[Ray], budget: f64, mut cast: impl FnMut(&Ray) -> bool) -> f64 {
     let start = Instant::now();
-    let mut n = 0;
+    let mut best = 0.0f64;
     let mut hits = 0usize;
-    // En un orden que recorre toda la imagen (7919 es primo con 2¹⁶): una
-    // medición cortada por tiempo no ve sólo las filas de arriba.
-    for k in 0..rays.len() {
-        let mut r = rays[(k * 7919) % rays.len()];
-        hits += usize::from(world.closest_hit(&mut r).is_some());
-        n += 1;
-        if n >= 16 && start.elapsed().as_secs_f64() > budget {
+    loop {
+        let pass = Instant::now();
+        let mut n = 0;
+        // En un orden que recorre toda la imagen (7919 es primo con 2¹⁶):
+        // una medición cortada por tiempo no ve sólo las filas de arriba.
+        for k in 0..rays.len() {
+            hits += usize::from(cast(&rays[(k * 7919) % rays.len()]));
+            n += 1;
+            if n >= 16 && start.elapsed().as_secs_f64() > budget {
+                break;
+            }
+        }
+        best = best.max(n as f64 / pass.elapsed().as_secs_f64() / 1e6);
+        if start.elapsed().as_secs_f64() > budget {
             break;
         }
     }
     std::hint::black_box(hits);
-    n as f64 / start.elapsed().as_secs_f64() / 1e6
+    best
+}
+
+fn print_row(row: &Row) {
+    println!(
+        "{:<28} {:>8} {:<13} construcción {:>9.4} s  memoria {:>8.2} MB  {:>8.4} M rayos/s",
+        row.scene, row.primitives, row.structure, row.build_s, row.memory_mb, row.mrays
+    );
 }
 
 fn measure(name: &str, brute: MeshWorld<'_>, rays: &[Ray], rows: &mut Vec<Row>) {
     let primitives = bounded_count(&brute);
-    for structure in [Structure::None, Structure::Octree(None), Structure::Bvh] {
+    let structures = [
+        Structure::None,
+        Structure::Octree(None),
+        Structure::Bvh,
+        Structure::KdTree,
+    ];
+    for structure in structures {
         let start = Instant::now();
         let world = StructuredWorld::new(brute, structure);
         let build_s = start.elapsed().as_secs_f64();
-        let budget = if structure == Structure::Bvh {
-            2.0
+        let budget = if matches!(structure, Structure::Bvh | Structure::KdTree) {
+            FAST_BUDGET
         } else {
             0.3
         };
@@ -149,12 +195,117 @@ fn measure(name: &str, brute: MeshWorld<'_>, rays: &[Ray], rows: &mut Vec<Row>) 
             memory_mb: world.memory_bytes() as f64 / 1e6,
             mrays,
         };
-        println!(
-            "{:<28} {:>8} {:<13} construcción {:>9.4} s  memoria {:>8.2} MB  {:>8.4} M rayos/s",
-            row.scene, row.primitives, row.structure, row.build_s, row.memory_mb, row.mrays
-        );
+        print_row(&row);
         rows.push(row);
     }
+}
+
+/// Los segundos de rayos de las estructuras rápidas (BVH, árbol k-d, obvhs).
+const FAST_BUDGET: f64 = 1.0;
+
+/// El nombre de la serie de obvhs.
+const OBVHS: &str = "obvhs (CWBVH)";
+
+/// Cuántos rayos de la malla dan lo mismo con obvhs y con nuestra BVH.
+struct Agreement {
+    scene: String,
+    compared: usize,
+    /// Los dos fallan, o los dos chocan a distancias que difieren en menos
+    /// de 10⁻⁴ relativo (obvhs calcula en `f32`).
+    agree: usize,
+    /// Uno choca y el otro no.
+    hit_mismatch: usize,
+    /// La diferencia relativa de distancia más grande entre los que chocan.
+    max_relative: f64,
+}
+
+fn to_f32(v: Vector3) -> Vec3A {
+    Vec3A::new(v.x as f32, v.y as f32, v.z as f32)
+}
+
+/// La CWBVH de obvhs sobre la malla `mesh`: construcción (sin contar el
+/// paso de nuestros triángulos a los suyos), rayos por segundo con los
+/// mismos rayos `rays` en un hilo, y la comparación con la distancia de
+/// `ours` (nuestra BVH) en una muestra de rayos.
+fn measure_obvhs(
+    name: &str,
+    mesh: &Mesh,
+    rays: &[Ray],
+    ours: &dyn World,
+    rows: &mut Vec<Row>,
+    agreements: &mut Vec<Agreement>,
+) {
+    let tris: Vec<OTriangle> = (0..mesh.triangles.len())
+        .map(|i| {
+            let [v0, v1, v2] = mesh.vertices(i);
+            OTriangle {
+                v0: to_f32(v0),
+                v1: to_f32(v1),
+                v2: to_f32(v2),
+            }
+        })
+        .collect();
+    let start = Instant::now();
+    let bvh = build_cwbvh_from_tris(
+        &tris,
+        BvhBuildParams::medium_build(),
+        &mut Duration::default(),
+    );
+    // Los triángulos en el orden de sus hojas (como en sus ejemplos).
+    let ordered: Vec<OTriangle> = bvh
+        .primitive_indices
+        .iter()
+        .map(|&i| tris[i as usize])
+        .collect();
+    let build_s = start.elapsed().as_secs_f64();
+    let memory = bvh.nodes.len() * std::mem::size_of_val(&bvh.nodes[0])
+        + bvh.primitive_indices.len() * 4
+        + ordered.len() * std::mem::size_of::<OTriangle>();
+    let cast = |r: &Ray| -> Option<f32> {
+        let ray = ORay::new(to_f32(r.origin), to_f32(r.direction), 0.0, f32::INFINITY);
+        let mut hit = RayHit::none();
+        bvh.ray_traverse(ray, &mut hit, |ray, id| ordered[id].intersect(ray))
+            .then_some(hit.t)
+    };
+    // La misma medición que `trace_rate`, con el mismo tiempo.
+    let mrays = rate(rays, FAST_BUDGET, |r| cast(r).is_some());
+    let row = Row {
+        scene: name.to_string(),
+        primitives: mesh.triangles.len(),
+        structure: OBVHS,
+        build_s,
+        memory_mb: memory as f64 / 1e6,
+        mrays,
+    };
+    print_row(&row);
+    rows.push(row);
+    // La comparación: uno de cada cuatro rayos de la imagen.
+    let mut a = Agreement {
+        scene: name.to_string(),
+        compared: 0,
+        agree: 0,
+        hit_mismatch: 0,
+        max_relative: 0.0,
+    };
+    for r in rays.iter().step_by(4) {
+        let mut mine = *r;
+        let t_ours = ours.closest_hit(&mut mine).map(|h| h.distance);
+        a.compared += 1;
+        match (t_ours, cast(r)) {
+            (None, None) => a.agree += 1,
+            (Some(x), Some(y)) => {
+                let rel = (x - f64::from(y)).abs() / x;
+                a.max_relative = a.max_relative.max(rel);
+                a.agree += usize::from(rel < 1e-4);
+            }
+            _ => a.hit_mismatch += 1,
+        }
+    }
+    println!(
+        "{:<28} obvhs y nuestra BVH: {} de {} rayos iguales, {} chocan sólo en una, diferencia relativa máxima {:.2e}",
+        a.scene, a.agree, a.compared, a.hit_mismatch, a.max_relative
+    );
+    agreements.push(a);
 }
 
 fn main() {
@@ -203,6 +354,7 @@ fn main() {
     let work = root.join("target/estructuras");
     std::fs::create_dir_all(&work).expect("se puede crear target/estructuras");
     let base = practica4::Scene::default();
+    let mut agreements = Vec::new();
     for path in &paths {
         let obj = unpack(path, &work);
         let mesh: Mesh = load_obj(&obj, 0, &Placement::default(), false).expect("OBJ válido");
@@ -215,6 +367,8 @@ fn main() {
         };
         let name = obj.file_stem().unwrap().to_string_lossy().into_owned();
         measure(&name, world, &rays, &mut rows);
+        let ours = StructuredWorld::new(world, Structure::Bvh);
+        measure_obvhs(&name, &meshes[0], &rays, &ours, &mut rows, &mut agreements);
     }
     let out = root.join("docs/libro/estructuras");
     std::fs::create_dir_all(&out).expect("se puede crear docs/libro/estructuras");
@@ -227,6 +381,15 @@ fn main() {
         );
     }
     std::fs::write(out.join("datos.csv"), csv).expect("se puede escribir el CSV");
+    let mut csv = String::from("malla,rayos,iguales,choca_solo_uno,diferencia_relativa_max\n");
+    for a in &agreements {
+        let _ = writeln!(
+            csv,
+            "{},{},{},{},{:.3e}",
+            a.scene, a.compared, a.agree, a.hit_mismatch, a.max_relative
+        );
+    }
+    std::fs::write(out.join("obvhs.csv"), csv).expect("se puede escribir el CSV");
     std::fs::write(out.join("grafica.svg"), svg(&rows)).expect("se puede escribir el SVG");
     println!("\nEscrito en {}", out.display());
 }
@@ -243,6 +406,8 @@ fn svg(rows: &[Row]) -> String {
         ("fuerza bruta", "#c0392b"),
         ("octree", "#2980b9"),
         ("BVH", "#27ae60"),
+        ("árbol k-d", "#8e44ad"),
+        (OBVHS, "#7f8c8d"),
     ];
     let x_of = |n: f64| pad + (n.max(1.0).log10() / 6.5) * panel;
     let mut s = format!(
@@ -312,7 +477,7 @@ fn svg(rows: &[Row]) -> String {
         }
     }
     for (k, (name, colour)) in series.iter().enumerate() {
-        let x = pad + k as f64 * 140.0;
+        let x = pad + k as f64 * 150.0;
         let _ = writeln!(
             s,
             "<rect x=\"{x}\" y=\"{}\" width=\"12\" height=\"12\" fill=\"{colour}\"/><text x=\"{}\" y=\"{}\">{name}</text>",
