@@ -263,3 +263,74 @@ fn dos_mil_esferas_al_azar_dan_lo_mismo_que_la_fuerza_bruta() {
         }
     }
 }
+
+/// Varios hilos con el mismo mundo a la vez (como el render con rayon): el
+/// contador de marcos compartido no cambia ningún choque ni repite ningún
+/// bloqueador.
+#[test]
+fn cuatro_hilos_a_la_vez_dan_lo_mismo_que_la_fuerza_bruta() {
+    let mut base = practica4::Scene::default();
+    base.materials = vec![
+        tema4_estructuras::Material::default(),
+        tema4_estructuras::Material {
+            transmit: 0.5,
+            ..tema4_estructuras::Material::default()
+        },
+    ];
+    // Esferas grandes que se cruzan: cada una en muchas hojas.
+    base.objects = (0..300)
+        .map(|k| {
+            let f = f64::from(k);
+            let c = Vector3::new(
+                (f * 0.37).sin() * 8.0,
+                (f * 0.71).cos() * 8.0,
+                (f * 0.13).sin() * 8.0,
+            );
+            Object::Sphere(Sphere::new(k as usize % 2, c, 1.5).unwrap())
+        })
+        .collect();
+    let brute = MeshWorld {
+        base: &base,
+        triangles: &[],
+        meshes: &[],
+    };
+    let rays: Vec<Ray> = (0..2000)
+        .map(|k| {
+            let f = f64::from(k);
+            let o = Vector3::new(-20.0, (f * 0.013).sin() * 9.0, (f * 0.029).cos() * 9.0);
+            Ray::new(
+                o,
+                Vector3::new(1.0, (f * 0.7).sin() * 0.2, (f * 0.3).cos() * 0.2),
+            )
+        })
+        .collect();
+    let blockers = |w: &dyn World, r: &Ray| {
+        let mut found = Vec::new();
+        w.for_each_blocker(r, &mut |m| {
+            found.push(m);
+            true
+        });
+        found.sort_unstable();
+        found
+    };
+    for structure in [Structure::KdTree, Structure::Octree(None)] {
+        let world = StructuredWorld::new(brute, structure);
+        std::thread::scope(|s| {
+            for t in 0..4 {
+                let (world, rays) = (&world, &rays);
+                s.spawn(move || {
+                    for ray in rays.iter().skip(t).step_by(2) {
+                        let (mut a, mut b) = (*ray, *ray);
+                        assert_eq!(world.closest_hit(&mut b), brute.closest_hit(&mut a));
+                        assert_eq!(
+                            blockers(world, ray),
+                            blockers(&brute, ray),
+                            "{}: {ray:?}",
+                            structure.name()
+                        );
+                    }
+                });
+            }
+        });
+    }
+}
