@@ -7,6 +7,7 @@ use tema1_mallas::{
 
 use crate::aabb::Aabb;
 use crate::bvh::Bvh;
+use crate::kdsah::KdSah;
 use crate::octree::{Octree, OctreeParams};
 
 /// Desde cuántas primitivas acotadas (esferas y triángulos) conviene la BVH
@@ -25,6 +26,8 @@ pub enum Structure {
     Octree(Option<OctreeParams>),
     /// La BVH con SAH por cubetas.
     Bvh,
+    /// El árbol k-d de primitivas con SAH por cubetas ([`KdSah`]).
+    KdTree,
 }
 
 impl Structure {
@@ -45,6 +48,7 @@ impl Structure {
             Structure::None => "fuerza bruta",
             Structure::Octree(_) => "octree",
             Structure::Bvh => "BVH",
+            Structure::KdTree => "árbol k-d",
         }
     }
 }
@@ -161,6 +165,7 @@ impl Best {
 enum Tree {
     Bvh(Bvh),
     Octree(Octree),
+    Kd(KdSah),
 }
 
 #[derive(Debug)]
@@ -168,7 +173,8 @@ struct Index {
     /// Lo que no tiene caja finita (los planos, algo con coordenadas
     /// infinitas): se prueba siempre, antes del árbol.
     unbounded: Vec<Primitive>,
-    /// Lo que está en el árbol (en el orden de la BVH, si es una).
+    /// Lo que está en el árbol (en el orden de la BVH o del árbol k-d, si es
+    /// uno de ellos).
     primitives: Vec<Primitive>,
     tree: Tree,
 }
@@ -195,7 +201,9 @@ impl<'a> StructuredWorld<'a> {
     pub fn new(brute: MeshWorld<'a>, structure: Structure) -> StructuredWorld<'a> {
         let index = match structure {
             Structure::None => None,
-            Structure::Bvh | Structure::Octree(_) => Some(Self::index(&brute, structure)),
+            Structure::Bvh | Structure::Octree(_) | Structure::KdTree => {
+                Some(Self::index(&brute, structure))
+            }
         };
         StructuredWorld {
             brute,
@@ -224,6 +232,7 @@ impl<'a> StructuredWorld<'a> {
                 + match &ix.tree {
                     Tree::Bvh(b) => b.memory_bytes(),
                     Tree::Octree(o) => o.memory_bytes(),
+                    Tree::Kd(k) => k.memory_bytes(),
                 }
         })
     }
@@ -247,6 +256,12 @@ impl<'a> StructuredWorld<'a> {
             Structure::Octree(params) => {
                 let params = params.unwrap_or_else(|| OctreeParams::for_boxes(&boxes));
                 (bounded, Tree::Octree(Octree::build(&boxes, params)))
+            }
+            Structure::KdTree => {
+                let kd = KdSah::build(&boxes);
+                drop(boxes);
+                let ordered = kd.order.iter().map(|&i| bounded[i as usize]).collect();
+                (ordered, Tree::Kd(kd))
             }
             _ => {
                 let bvh = Bvh::build(&boxes);
@@ -342,8 +357,8 @@ pub fn primitives(w: &MeshWorld<'_>) -> Vec<Primitive> {
     out
 }
 
-/// Las mallas que ya bloquearon un rayo de sombra (casi siempre ninguna o
-/// una: sin memoria dinámica hasta la quinta).
+/// Los objetos que ya bloquearon un rayo de sombra (casi siempre ninguno o
+/// uno: sin memoria dinámica hasta el quinto).
 #[derive(Default)]
 struct Seen {
     first: [usize; 4],
@@ -399,6 +414,7 @@ impl World for StructuredWorld<'_> {
         match &ix.tree {
             Tree::Bvh(b) => b.closest(r, best.t, |i| best.test(&prims[i], r)),
             Tree::Octree(o) => o.closest(r, best.t, |i| best.test(&prims[i], r)),
+            Tree::Kd(k) => k.closest(r, best.t, |i| best.test(&prims[i], r)),
         }
         let h = best.hit?;
         let hit = self.hit(ray, best.key, h);
@@ -419,8 +435,11 @@ impl World for StructuredWorld<'_> {
             if p.intersect(ray).is_none() {
                 return true;
             }
-            // Una malla es un objeto: su material cuenta una vez.
-            if matches!(p.shape, Shape::Mesh(_)) && !seen.insert(p.object()) {
+            // Una malla es un objeto: su material cuenta una vez. Y una
+            // primitiva copiada en varias hojas (octree, árbol k-d) también:
+            // el contador de marcos es compartido, y si otro hilo la marca
+            // entre dos hojas de este rayo, vuelve a llegar aquí.
+            if !seen.insert(p.object()) {
                 return true;
             }
             visit(self.material_of(p.object()))
@@ -434,6 +453,7 @@ impl World for StructuredWorld<'_> {
         match &ix.tree {
             Tree::Bvh(b) => b.any(ray, |i| check(&prims[i])),
             Tree::Octree(o) => o.any(ray, |i| check(&prims[i])),
+            Tree::Kd(k) => k.any(ray, |i| check(&prims[i])),
         }
     }
 }
