@@ -341,7 +341,7 @@ pub fn rendimiento(args: &[String]) -> Result<(), String> {
     let mut mesh_table = String::new();
     if let Some(scene) = &dragon {
         mesh_table.push_str(
-            "| escena | triángulos | lectura del OBJ | construcción (BVH) | rayos primarios, 1 hilo | pico de memoria |\n|---|---:|---:|---:|---:|---:|\n",
+            "| escena | estructura | triángulos | lectura del OBJ | construcción | rayos primarios, 1 hilo | pico de memoria |\n|---|---|---:|---:|---:|---:|---:|\n",
         );
         let mut samples = Vec::new();
         for _ in 0..runs {
@@ -352,18 +352,35 @@ pub fn rendimiento(args: &[String]) -> Result<(), String> {
             )?);
         }
         let med = |key: &str| median(samples.iter().map(|v| value(v, key)).collect());
-        let row = format!(
-            "| `{}` | {:.0} | {:.2} s | {:.2} s | {:.2} M/s | {:.0} MiB |",
-            file_name(scene),
-            med("triangulos"),
-            med("lectura_s"),
-            med("construccion_s"),
-            med("mrayos_s"),
-            med("pico_mib")
+        let rows = [
+            format!(
+                "| `{}` | cuaderno (BVH del tema 4.4) | {:.0} | {:.2} s | {:.2} s | {:.2} M/s | {:.0} MiB |",
+                file_name(scene),
+                med("triangulos"),
+                med("lectura_s"),
+                med("construccion_s"),
+                med("mrayos_s"),
+                med("pico_mib")
+            ),
+            format!(
+                "| `{}` | obvhs 0.4 (CWBVH), mismos rayos | {:.0} | — | {:.2} s | {:.2} M/s | — |",
+                file_name(scene),
+                med("triangulos"),
+                med("obvhs_construccion_s"),
+                med("obvhs_mrayos_s"),
+            ),
+        ];
+        for row in rows {
+            println!("{row}");
+            mesh_table.push_str(&row);
+            mesh_table.push('\n');
+        }
+        let _ = writeln!(
+            mesh_table,
+            "\nLos dos dan el mismo choque (o ninguno) en el {:.3} % de una muestra de uno de\n\
+             cada 16 rayos (distancias iguales a 10⁻⁴ relativo: obvhs calcula en `f32`).",
+            med("iguales_pct")
         );
-        println!("{row}");
-        mesh_table.push_str(&row);
-        mesh_table.push('\n');
     }
 
     let page = format!(
@@ -379,8 +396,9 @@ pub fn rendimiento(args: &[String]) -> Result<(), String> {
         } else {
             format!(
                 "**La malla grande** (`medidas/src/bin/malla.rs`: sólo el choque más\n\
-                 cercano de un rayo por píxel, sin sombrear; el pico de memoria es el\n\
-                 del proceso entero):\n\n{mesh_table}"
+                 cercano de un rayo por píxel, sin sombrear, en un hilo; el pico de\n\
+                 memoria es el del proceso con la escena, la malla y la BVH, antes de\n\
+                 construir la de obvhs):\n\n{mesh_table}"
             )
         }
     );

@@ -1,12 +1,22 @@
 //! `cargo run --release -p medidas --bin malla -- ESCENA`: lectura,
-//! construcción y rayos primarios del programa final, en un hilo (ver el
-//! README del *crate*).
+//! construcción y rayos primarios del programa final, en un hilo, y los
+//! mismos rayos con la CWBVH de obvhs sobre los triángulos de las mallas
+//! (ver el README del *crate*).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
-use raytracer::{FinalScene, Ray, World, world};
+use glam::Vec3A;
+use obvhs::BvhBuildParams;
+use obvhs::cwbvh::builder::build_cwbvh_from_tris;
+use obvhs::ray::{Ray as ORay, RayHit};
+use obvhs::triangle::Triangle as OTriangle;
+use raytracer::{FinalScene, Ray, Vector3, World, world};
+
+fn to_f32(v: Vector3) -> Vec3A {
+    Vec3A::new(v.x as f32, v.y as f32, v.z as f32)
+}
 
 fn main() -> ExitCode {
     let Some(path) = std::env::args_os().nth(1).map(PathBuf::from) else {
@@ -37,6 +47,68 @@ fn main() -> ExitCode {
         }
     }
     let trace_s = start.elapsed().as_secs_f64();
+    // El pico de memoria del programa final, antes de construir lo de obvhs.
+    let peak = medidas::peak_memory_mib();
+    let rays_of = |f: &mut dyn FnMut(Ray)| {
+        for y in 0..camera.height {
+            for x in 0..camera.width {
+                let direction = camera.direction(x as f64 + 0.5, y as f64 + 0.5);
+                f(Ray::from_unit(camera.position, direction));
+            }
+        }
+    };
+
+    // obvhs sobre los triángulos de las mallas (sin esferas ni planos), con
+    // los mismos rayos: construcción (sin el paso de nuestros triángulos a
+    // los suyos), rayos por segundo y cuántos rayos dan lo mismo.
+    let tris: Vec<OTriangle> = scene
+        .meshes
+        .iter()
+        .flat_map(|m| (0..m.triangles.len()).map(move |i| m.vertices(i)))
+        .map(|[a, b, c]| OTriangle {
+            v0: to_f32(a),
+            v1: to_f32(b),
+            v2: to_f32(c),
+        })
+        .collect();
+    let start = Instant::now();
+    let bvh = build_cwbvh_from_tris(
+        &tris,
+        BvhBuildParams::medium_build(),
+        &mut Duration::default(),
+    );
+    let ordered: Vec<OTriangle> = bvh
+        .primitive_indices
+        .iter()
+        .map(|&i| tris[i as usize])
+        .collect();
+    let obvhs_build_s = start.elapsed().as_secs_f64();
+    let cast = |r: &Ray| -> Option<f32> {
+        let ray = ORay::new(to_f32(r.origin), to_f32(r.direction), 0.0, f32::INFINITY);
+        let mut hit = RayHit::none();
+        bvh.ray_traverse(ray, &mut hit, |ray, id| ordered[id].intersect(ray))
+            .then_some(hit.t)
+    };
+    let mut obvhs_hits = 0u64;
+    let start = Instant::now();
+    rays_of(&mut |r| obvhs_hits += u64::from(cast(&r).is_some()));
+    let obvhs_s = start.elapsed().as_secs_f64();
+    let (mut same, mut compared) = (0u64, 0u64);
+    let mut k = 0u64;
+    rays_of(&mut |r| {
+        k += 1;
+        if k % 16 != 0 {
+            return;
+        }
+        compared += 1;
+        let mut mine = r;
+        let ours = world.closest_hit(&mut mine).map(|h| h.distance);
+        same += u64::from(match (ours, cast(&r)) {
+            (None, None) => true,
+            (Some(a), Some(b)) => (a - f64::from(b)).abs() <= 1e-4 * a,
+            _ => false,
+        });
+    });
     let triangles: usize = scene.meshes.iter().map(|m| m.triangles.len()).sum();
     println!("triangulos={}", triangles + scene.triangles.len());
     println!("lectura_s={read_s:.3}");
@@ -45,7 +117,14 @@ fn main() -> ExitCode {
     println!("choques={hits}");
     println!("trazado_s={trace_s:.3}");
     println!("mrayos_s={:.3}", rays as f64 / trace_s / 1e6);
-    if let Some(mib) = medidas::peak_memory_mib() {
+    println!("obvhs_construccion_s={obvhs_build_s:.3}");
+    println!("obvhs_choques={obvhs_hits}");
+    println!("obvhs_mrayos_s={:.3}", rays as f64 / obvhs_s / 1e6);
+    println!(
+        "iguales_pct={:.3}",
+        100.0 * same as f64 / compared.max(1) as f64
+    );
+    if let Some(mib) = peak {
         println!("pico_mib={mib:.0}");
     }
     ExitCode::SUCCESS
