@@ -142,3 +142,64 @@ pub fn povray(scene: &FinalScene) -> String {
     }
     s
 }
+
+/// La CWBVH de la biblioteca obvhs sobre unos triángulos (en `f32`, con
+/// sus triángulos en el orden de sus hojas, como en sus ejemplos): para
+/// medirla al lado de la BVH del tema 4.4 con los mismos rayos.
+pub struct Obvhs {
+    bvh: obvhs::cwbvh::CwBvh,
+    ordered: Vec<obvhs::triangle::Triangle>,
+    /// Los segundos de la construcción (sin el paso de nuestros triángulos a
+    /// los suyos).
+    pub build_s: f64,
+}
+
+fn to_f32(v: Vector3) -> glam::Vec3A {
+    glam::Vec3A::new(v.x as f32, v.y as f32, v.z as f32)
+}
+
+impl Obvhs {
+    /// La CWBVH de esos triángulos, con la construcción `medium_build` en
+    /// un hilo.
+    pub fn build(triangles: impl Iterator<Item = [Vector3; 3]>) -> Obvhs {
+        let tris: Vec<obvhs::triangle::Triangle> = triangles
+            .map(|[a, b, c]| obvhs::triangle::Triangle {
+                v0: to_f32(a),
+                v1: to_f32(b),
+                v2: to_f32(c),
+            })
+            .collect();
+        let start = std::time::Instant::now();
+        let bvh = obvhs::cwbvh::builder::build_cwbvh_from_tris(
+            &tris,
+            obvhs::BvhBuildParams::medium_build(),
+            &mut std::time::Duration::default(),
+        );
+        let ordered = bvh
+            .primitive_indices
+            .iter()
+            .map(|&i| tris[i as usize])
+            .collect();
+        Obvhs {
+            bvh,
+            ordered,
+            build_s: start.elapsed().as_secs_f64(),
+        }
+    }
+
+    /// Los bytes de sus nodos, sus índices y sus triángulos.
+    pub fn memory_bytes(&self) -> usize {
+        std::mem::size_of_val(self.bvh.nodes.as_slice())
+            + self.bvh.primitive_indices.len() * 4
+            + std::mem::size_of_val(self.ordered.as_slice())
+    }
+
+    /// La distancia del choque más cercano del rayo, si toca algo.
+    pub fn cast(&self, r: &raytracer::Ray) -> Option<f32> {
+        let ray = obvhs::ray::Ray::new(to_f32(r.origin), to_f32(r.direction), 0.0, f32::INFINITY);
+        let mut hit = obvhs::ray::RayHit::none();
+        self.bvh
+            .ray_traverse(ray, &mut hit, |ray, id| self.ordered[id].intersect(ray))
+            .then_some(hit.t)
+    }
+}

@@ -22,13 +22,7 @@
 use std::fmt::Write as _;
 use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant};
-
-use glam::Vec3A;
-use obvhs::BvhBuildParams;
-use obvhs::cwbvh::builder::build_cwbvh_from_tris;
-use obvhs::ray::{Ray as ORay, RayHit};
-use obvhs::triangle::Triangle as OTriangle;
+use std::time::Instant;
 
 use tema4_estructuras::{
     Mesh, MeshWorld, Object, Placement, Ray, Scene, Sphere, Structure, StructuredWorld, Vector3,
@@ -219,10 +213,6 @@ struct Agreement {
     max_relative: f64,
 }
 
-fn to_f32(v: Vector3) -> Vec3A {
-    Vec3A::new(v.x as f32, v.y as f32, v.z as f32)
-}
-
 /// La CWBVH de obvhs sobre la malla `mesh`: construcción (sin contar el
 /// paso de nuestros triángulos a los suyos), rayos por segundo con los
 /// mismos rayos `rays` en un hilo, y la comparación con la distancia de
@@ -235,38 +225,10 @@ fn measure_obvhs(
     rows: &mut Vec<Row>,
     agreements: &mut Vec<Agreement>,
 ) {
-    let tris: Vec<OTriangle> = (0..mesh.triangles.len())
-        .map(|i| {
-            let [v0, v1, v2] = mesh.vertices(i);
-            OTriangle {
-                v0: to_f32(v0),
-                v1: to_f32(v1),
-                v2: to_f32(v2),
-            }
-        })
-        .collect();
-    let start = Instant::now();
-    let bvh = build_cwbvh_from_tris(
-        &tris,
-        BvhBuildParams::medium_build(),
-        &mut Duration::default(),
-    );
-    // Los triángulos en el orden de sus hojas (como en sus ejemplos).
-    let ordered: Vec<OTriangle> = bvh
-        .primitive_indices
-        .iter()
-        .map(|&i| tris[i as usize])
-        .collect();
-    let build_s = start.elapsed().as_secs_f64();
-    let memory = bvh.nodes.len() * std::mem::size_of_val(&bvh.nodes[0])
-        + bvh.primitive_indices.len() * 4
-        + ordered.len() * std::mem::size_of::<OTriangle>();
-    let cast = |r: &Ray| -> Option<f32> {
-        let ray = ORay::new(to_f32(r.origin), to_f32(r.direction), 0.0, f32::INFINITY);
-        let mut hit = RayHit::none();
-        bvh.ray_traverse(ray, &mut hit, |ray, id| ordered[id].intersect(ray))
-            .then_some(hit.t)
-    };
+    let peer = medidas::Obvhs::build((0..mesh.triangles.len()).map(|i| mesh.vertices(i)));
+    let build_s = peer.build_s;
+    let memory = peer.memory_bytes();
+    let cast = |r: &Ray| peer.cast(r);
     // La misma medición que `trace_rate`, con el mismo tiempo.
     let mrays = rate(rays, FAST_BUDGET, |r| cast(r).is_some());
     let row = Row {

@@ -5,18 +5,9 @@
 
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
-use glam::Vec3A;
-use obvhs::BvhBuildParams;
-use obvhs::cwbvh::builder::build_cwbvh_from_tris;
-use obvhs::ray::{Ray as ORay, RayHit};
-use obvhs::triangle::Triangle as OTriangle;
-use raytracer::{FinalScene, Ray, Vector3, World, world};
-
-fn to_f32(v: Vector3) -> Vec3A {
-    Vec3A::new(v.x as f32, v.y as f32, v.z as f32)
-}
+use raytracer::{FinalScene, Ray, World, world};
 
 fn main() -> ExitCode {
     let Some(path) = std::env::args_os().nth(1).map(PathBuf::from) else {
@@ -61,34 +52,14 @@ fn main() -> ExitCode {
     // obvhs sobre los triángulos de las mallas (sin esferas ni planos), con
     // los mismos rayos: construcción (sin el paso de nuestros triángulos a
     // los suyos), rayos por segundo y cuántos rayos dan lo mismo.
-    let tris: Vec<OTriangle> = scene
-        .meshes
-        .iter()
-        .flat_map(|m| (0..m.triangles.len()).map(move |i| m.vertices(i)))
-        .map(|[a, b, c]| OTriangle {
-            v0: to_f32(a),
-            v1: to_f32(b),
-            v2: to_f32(c),
-        })
-        .collect();
-    let start = Instant::now();
-    let bvh = build_cwbvh_from_tris(
-        &tris,
-        BvhBuildParams::medium_build(),
-        &mut Duration::default(),
+    let peer = medidas::Obvhs::build(
+        scene
+            .meshes
+            .iter()
+            .flat_map(|m| (0..m.triangles.len()).map(move |i| m.vertices(i))),
     );
-    let ordered: Vec<OTriangle> = bvh
-        .primitive_indices
-        .iter()
-        .map(|&i| tris[i as usize])
-        .collect();
-    let obvhs_build_s = start.elapsed().as_secs_f64();
-    let cast = |r: &Ray| -> Option<f32> {
-        let ray = ORay::new(to_f32(r.origin), to_f32(r.direction), 0.0, f32::INFINITY);
-        let mut hit = RayHit::none();
-        bvh.ray_traverse(ray, &mut hit, |ray, id| ordered[id].intersect(ray))
-            .then_some(hit.t)
-    };
+    let obvhs_build_s = peer.build_s;
+    let cast = |r: &Ray| peer.cast(r);
     let mut obvhs_hits = 0u64;
     let start = Instant::now();
     rays_of(&mut |r| obvhs_hits += u64::from(cast(&r).is_some()));
