@@ -121,6 +121,22 @@ fn main() -> ExitCode {
     }
 }
 
+/// Las tablas de un crate (`tests/tabla_*.rs`), por nombre y en orden.
+pub fn table_names(crate_dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = fs::read_dir(crate_dir.join("tests"))
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter_map(|e| {
+            let name = e.file_name().to_string_lossy().into_owned();
+            (name.starts_with("tabla_") && name.ends_with(".rs"))
+                .then(|| name.trim_end_matches(".rs").to_string())
+        })
+        .collect();
+    names.sort();
+    names
+}
+
 /// La raíz del repositorio (la carpeta del `Cargo.toml` del espacio de trabajo).
 pub fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))

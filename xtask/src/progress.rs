@@ -135,17 +135,7 @@ struct TableRun {
 
 /// Corre las tablas (`tests/tabla_*.rs`) de `crate_name` en el taller `dir`.
 fn run_tables(dir: &Path, crate_name: &str) -> TableRun {
-    let mut tables: Vec<String> = fs::read_dir(dir.join(crate_name).join("tests"))
-        .into_iter()
-        .flatten()
-        .flatten()
-        .filter_map(|e| {
-            let name = e.file_name().to_string_lossy().into_owned();
-            (name.starts_with("tabla_") && name.ends_with(".rs"))
-                .then(|| name.trim_end_matches(".rs").to_string())
-        })
-        .collect();
-    tables.sort();
+    let tables = crate::table_names(&dir.join(crate_name));
     if tables.is_empty() {
         return TableRun::default();
     }

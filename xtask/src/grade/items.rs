@@ -88,18 +88,7 @@ pub fn graded(root: &Path) -> Result<Vec<Graded>, String> {
 
 /// Las tablas oficiales de un crate: `tests/tabla_*.rs`.
 fn tables(crate_dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = fs::read_dir(crate_dir.join("tests"))
-        .into_iter()
-        .flatten()
-        .flatten()
-        .filter_map(|e| {
-            let name = e.file_name().to_string_lossy().into_owned();
-            (name.starts_with("tabla_") && name.ends_with(".rs"))
-                .then(|| name.trim_end_matches(".rs").to_string())
-        })
-        .collect();
-    names.sort();
-    names
+    crate::table_names(crate_dir)
 }
 
 /// De la lista de pruebas de un ejecutable, las que se califican: las que
