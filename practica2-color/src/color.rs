@@ -62,6 +62,17 @@ impl Color {
     }
     // ANCHOR_END: to_rgb8
 
+    /// El color de un píxel de 8 bits por canal (cada nivel entre 255): lo
+    /// que se lee de un PNG, sea una imagen de referencia, una textura o un
+    /// trozo de un render.
+    pub fn from_rgb8(p: [u8; 3]) -> Color {
+        Color::new(
+            f64::from(p[0]) / 255.0,
+            f64::from(p[1]) / 255.0,
+            f64::from(p[2]) / 255.0,
+        )
+    }
+
     /// `true` si los tres canales son finitos.
     pub fn is_finite(self) -> bool {
         self.r.is_finite() && self.g.is_finite() && self.b.is_finite()

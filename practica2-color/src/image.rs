@@ -192,16 +192,7 @@ impl Image {
             .map_err(|e| ImageError::Png(path.to_path_buf(), e.to_string()))?
             .to_rgb8();
         let (w, h) = img.dimensions();
-        let data = img
-            .pixels()
-            .map(|p| {
-                Color::new(
-                    p[0] as f64 / 255.0,
-                    p[1] as f64 / 255.0,
-                    p[2] as f64 / 255.0,
-                )
-            })
-            .collect();
+        let data = img.pixels().map(|p| Color::from_rgb8(p.0)).collect();
         Ok(Image {
             width: w as usize,
             height: h as usize,

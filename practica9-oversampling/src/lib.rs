@@ -103,6 +103,24 @@ impl<'a> Oversampled<Whitted<'a>> {
 }
 // ANCHOR_END: oversampled_new
 
+impl<'a, W: World> Oversampled<Whitted<'a, W>> {
+    /// El mismo trazador que [`Oversampled::new`] (Whitted con la
+    /// profundidad, las luces, la cámara y el N de `scene`), sobre cualquier
+    /// mundo `world`: el de un tema del capítulo 4 (mallas, texturas, una
+    /// estructura de datos) en lugar de los objetos de la escena.
+    pub fn over_world(world: &'a W, scene: &'a Scene) -> Oversampled<Whitted<'a, W>> {
+        let lit = LitScene {
+            world,
+            lights: &scene.lights,
+            camera: &scene.camera,
+        };
+        Oversampled {
+            inner: Whitted::from_lit(lit, scene.depth),
+            n: scene.oversampling,
+        }
+    }
+}
+
 impl<R> Oversampled<R> {
     // ANCHOR: sample_positions
     /// Los puntos de la rejilla donde se toman las muestras del píxel (x, y):

@@ -8,21 +8,12 @@
 use std::time::Instant;
 
 use raytracer::{
-    Engine, FinalScene, LitScene, MeshWorld, Oversampled, Parallel, Textured, Whitted, World,
-    load_scene,
+    Engine, FinalScene, MeshWorld, Oversampled, Parallel, Textured, World, load_scene,
 };
 
 fn time<W: World + Sync>(scene: &FinalScene, world: &W) -> (f64, Vec<[u8; 3]>) {
-    let lit = LitScene {
-        world,
-        lights: &scene.lights,
-        camera: &scene.camera,
-    };
     let tracer = Parallel {
-        inner: Oversampled {
-            inner: Whitted::from_lit(lit, scene.depth),
-            n: scene.oversampling,
-        },
+        inner: Oversampled::over_world(world, scene),
         threads: 1,
         engine: Engine::Scoped,
     };

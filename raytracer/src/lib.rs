@@ -38,16 +38,8 @@ pub fn tracer<'a>(
     world: &'a FinalWorld<'a>,
     threads: usize,
 ) -> Parallel<Oversampled<Whitted<'a, FinalWorld<'a>>>> {
-    let lit = LitScene {
-        world,
-        lights: &scene.lights,
-        camera: &scene.camera,
-    };
     Parallel {
-        inner: Oversampled {
-            inner: Whitted::from_lit(lit, scene.depth),
-            n: scene.oversampling,
-        },
+        inner: Oversampled::over_world(world, scene),
         threads,
         engine: Engine::Scoped,
     }

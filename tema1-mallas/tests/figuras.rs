@@ -8,9 +8,7 @@
 use std::path::Path;
 
 use tema1_mallas::golden::check_golden;
-use tema1_mallas::{
-    Image, LitScene, MeshWorld, Oversampled, Scene, Whitted, load_scene, render_with,
-};
+use tema1_mallas::{Image, MeshWorld, Oversampled, Scene, load_scene, render_with};
 
 /// La escena `name` de `escenas/` renderizada a `width`×`height`.
 fn render(name: &str, width: usize, height: usize) -> Image {
@@ -29,15 +27,7 @@ fn render(name: &str, width: usize, height: usize) -> Image {
     .unwrap();
     let scene = load_scene::<Scene>(&file).unwrap().scene;
     let world = MeshWorld::new(&scene);
-    let lit = LitScene {
-        world: &world,
-        lights: &scene.lights,
-        camera: &scene.camera,
-    };
-    let tracer = Oversampled {
-        inner: Whitted::from_lit(lit, scene.depth),
-        n: scene.oversampling,
-    };
+    let tracer = Oversampled::over_world(&world, &scene);
     render_with(&tracer, &mut |_, _| {})
 }
 

@@ -335,16 +335,7 @@ pub fn load_image(path: &Path) -> Result<Level, String> {
         .decode()
         .map_err(|e| format!("{name}: no se pudo decodificar la imagen ({e})"))?
         .to_rgb8();
-    let texels = decoded
-        .pixels()
-        .map(|p| {
-            Color::new(
-                f64::from(p[0]) / 255.0,
-                f64::from(p[1]) / 255.0,
-                f64::from(p[2]) / 255.0,
-            )
-        })
-        .collect();
+    let texels = decoded.pixels().map(|p| Color::from_rgb8(p.0)).collect();
     Ok(Level {
         width: width as usize,
         height: height as usize,

@@ -7,9 +7,7 @@
 use std::path::Path;
 
 use tema2_texturas::golden::check_golden;
-use tema2_texturas::{
-    Image, LitScene, MeshWorld, Oversampled, Scene, Textured, Whitted, load_scene, render_with,
-};
+use tema2_texturas::{Image, MeshWorld, Oversampled, Scene, Textured, load_scene, render_with};
 
 /// La escena `text` renderizada; `name` distingue el archivo temporal de
 /// cada prueba (corren a la vez).
@@ -23,15 +21,7 @@ fn render(name: &str, text: &str) -> Image {
     .unwrap();
     let scene = load_scene::<Scene>(&file).unwrap().scene;
     let world = Textured::new(MeshWorld::new(&scene), &scene, &scene.camera);
-    let lit = LitScene {
-        world: &world,
-        lights: &scene.lights,
-        camera: &scene.camera,
-    };
-    let tracer = Oversampled {
-        inner: Whitted::from_lit(lit, scene.depth),
-        n: scene.oversampling,
-    };
+    let tracer = Oversampled::over_world(&world, &scene);
     render_with(&tracer, &mut |_, _| {})
 }
 

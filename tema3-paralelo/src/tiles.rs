@@ -318,13 +318,7 @@ pub fn merge_tiles(paths: &[PathBuf]) -> Result<Image, String> {
         .flat_map(|slot| slot.map(|(_, pixels)| pixels).unwrap_or_default())
         .collect::<Vec<u8>>()
         .chunks_exact(3)
-        .map(|p| {
-            Color::new(
-                f64::from(p[0]) / 255.0,
-                f64::from(p[1]) / 255.0,
-                f64::from(p[2]) / 255.0,
-            )
-        })
+        .map(|p| Color::from_rgb8([p[0], p[1], p[2]]))
         .collect();
     Ok(Image {
         width: expected.width,

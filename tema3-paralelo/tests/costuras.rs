@@ -169,10 +169,7 @@ fn whitted<'a>(
     scene: &'a Scene,
     world: &'a WithDiscs<'a>,
 ) -> Oversampled<Whitted<'a, WithDiscs<'a>>> {
-    Oversampled {
-        inner: Whitted::from_lit(lit(scene, world), scene.depth),
-        n: scene.oversampling,
-    }
+    Oversampled::over_world(world, scene)
 }
 
 /// El color que trae el rayo de la cámara hacia el centro del disco.
