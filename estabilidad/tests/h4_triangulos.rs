@@ -7,7 +7,7 @@ use std::path::Path;
 
 use estabilidad::ingenuo::moller_trumbore_f32;
 use tema1_mallas::{
-    Hit, Mesh, Placement, Ray, Triangle, Vector3, load_obj, offset_point, watertight,
+    Hit, Mesh, Placement, Ray, Shapes, Triangle, Vector3, load_obj, offset_point, watertight,
 };
 
 /// El conejo de Stanford (cerrado: ninguna arista de borde), en su tamaño
@@ -121,8 +121,7 @@ fn una_camara_dentro_del_conejo_no_ve_el_fondo() {
     let meshes = [mesh];
     let world = MeshWorld {
         base: &empty,
-        triangles: &[],
-        meshes: &meshes,
+        shapes: &Shapes::from_objects(meshes.clone()),
     };
     for y in 0..48 {
         for x in 0..64 {

@@ -119,7 +119,7 @@ pub fn povray(scene: &FinalScene) -> String {
             }
         }
     }
-    for t in &scene.triangles {
+    for t in scene.triangles() {
         let _ = writeln!(
             s,
             "triangle {{ {}, {}, {} {} }}",
@@ -129,7 +129,7 @@ pub fn povray(scene: &FinalScene) -> String {
             mat(t.material)
         );
     }
-    for m in &scene.meshes {
+    for m in scene.meshes() {
         let _ = writeln!(s, "mesh2 {{\n  vertex_vectors {{ {},", m.positions.len());
         for p in &m.positions {
             let _ = writeln!(s, "    {},", v(*p));

@@ -2,6 +2,9 @@
 
 use std::ops::Range;
 
+mod program;
+pub use program::run;
+
 /// Todo lo anterior, por su nombre: `raytracer::tema2_texturas::Texture`.
 pub use tema2_texturas;
 pub use tema2_texturas::*;
@@ -56,30 +59,21 @@ pub fn estimate(scene: &FinalScene, world: &FinalWorld<'_>, rows: Range<usize>) 
     estimate_work(lit, scene.depth, scene.oversampling, rows)
 }
 
-/// La huella de lo que determina la imagen: la de [`scene_fingerprint`],
-/// más los triángulos y los vértices, normales y coordenadas de cada malla
-/// (no el nombre de su archivo).
+/// La huella de lo que determina la imagen: la de [`scene_fingerprint`]
+/// (cámara, materiales, esferas y planos, luces, `depth`, `oversampling`),
+/// la descripción de cada objeto añadido en su orden
+/// ([`tema1_mallas::SceneObject::describe`]: un objeto de cualquier crate
+/// entra solo, porque describirse es parte del rasgo) y las texturas. No
+/// entra lo que no cambia la imagen: comentarios, espacios, cómo se
+/// escribió un número, el nombre de un archivo.
 pub fn fingerprint(scene: &FinalScene) -> u64 {
     let mut hash = scene_fingerprint(scene);
     let mut mix = |value: f64| {
         hash = (hash ^ value.to_bits()).wrapping_mul(0x0000_0100_0000_01b3);
     };
-    for t in &scene.triangles {
-        mix(t.material as f64);
-        for v in [t.v0, t.v1, t.v2] {
-            [v.x, v.y, v.z].into_iter().for_each(&mut mix);
-        }
-    }
-    for m in &scene.meshes {
-        mix(m.material as f64);
-        for v in m.positions.iter().chain(&m.normals) {
-            [v.x, v.y, v.z].into_iter().for_each(&mut mix);
-        }
-        m.texcoords.iter().flatten().copied().for_each(&mut mix);
-        m.triangles
-            .iter()
-            .flatten()
-            .for_each(|&i| mix(f64::from(i)));
+    for object in scene.shapes.iter() {
+        object.kind().bytes().for_each(|b| mix(f64::from(b)));
+        object.describe(&mut mix);
     }
     // Las texturas: su descripción, y los texels de cada imagen.
     for (material, texture) in &scene.textures {

@@ -89,7 +89,7 @@ fn main() {
         let image = tracer.render_lines(0..HEIGHT, &|_, _| {});
         let render = start.elapsed().as_secs_f64();
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
-        let triangles = scene.meshes[0].triangles.len();
+        let triangles = scene.meshes().next().unwrap().triangles.len();
         let lit_pixels = image.data.iter().filter(|c| c.r > 0.0).count();
         println!(
             "{name}: {triangles} triángulos, leer {load:.3} s, renderizar {render:.3} s ({lit_pixels} píxeles con la malla)"

@@ -2,12 +2,14 @@
 
 mod mesh;
 mod obj;
+mod objects;
 mod scene;
 mod triangle;
 mod world;
 
 pub use mesh::{Mesh, bounds, face_normal, vertex_normals};
 pub use obj::{ObjError, Placement, load_obj};
+pub use objects::{SceneObject, Shapes, intersect_object, object_bounds, object_hit};
 pub use scene::Scene;
 pub use triangle::{Triangle, TriangleHit, watertight};
 pub use world::MeshWorld;

@@ -125,8 +125,18 @@ impl Mesh {
     /// `true` si el rayo puede tocar la caja de la malla antes de
     /// `ray.distance` (la prueba de las losas): si no, no hace falta
     /// probar ningún triángulo.
+    ///
+    /// La caja se agranda un poco hacia fuera (lo que el redondeo de la
+    /// prueba estanca puede salirse de la caja exacta, como
+    /// `Aabb::padded` del tema 4.4): sin eso, un rayo dirigido a un vértice
+    /// sobre una cara de la caja se descartaba por un ulp.
     pub fn may_hit(&self, ray: &Ray) -> bool {
         let (lo, hi) = self.bounds;
+        let size = (hi - lo).max_abs();
+        let far = lo.max_abs().max(hi.max_abs());
+        let pad = 1e-9 * size + 1e-12 * far + f64::MIN_POSITIVE;
+        let pad = Vector3::new(pad, pad, pad);
+        let (lo, hi) = (lo - pad, hi + pad);
         let (mut near, mut far) = (0.0f64, ray.distance);
         for (o, d, l, h) in [
             (ray.origin.x, ray.direction.x, lo.x, hi.x),

@@ -3,10 +3,10 @@
 use std::path::Path;
 
 use tema3_paralelo::{
-    Line, Location, SceneError, SceneExtension, Warning, extends_scene, missing_material, quote,
+    Line, SceneError, SceneExtension, Warning, extends_scene, missing_material, quote,
 };
 
-use crate::{Mesh, Placement, Triangle, load_obj};
+use crate::{Mesh, Placement, SceneObject, Shapes, Triangle, load_obj};
 
 const SYNTAX_TRIANGLE: &str = "triangle MATERIAL X0 Y0 Z0 X1 Y1 Z1 X2 Y2 Z2";
 const SYNTAX_MESH: &str =
@@ -19,12 +19,11 @@ const SYNTAX_MESH: &str =
 pub struct Scene {
     /// La escena del tema 4.3.
     base: tema3_paralelo::Scene,
-    /// Los triángulos de las líneas `triangle`, cada uno un objeto.
-    pub triangles: Vec<Triangle>,
-    /// Las mallas de las líneas `mesh`, cada una un objeto.
-    pub meshes: Vec<Mesh>,
-    /// Dónde se nombró el material de cada triángulo y de cada malla.
-    material_refs: Vec<Location>,
+    /// Los objetos que añaden los temas (los triángulos de las líneas
+    /// `triangle`, las mallas de las líneas `mesh`, y lo que añada una crate
+    /// posterior), numerados una sola vez, después de las esferas y los
+    /// planos: ver [`Shapes`].
+    pub shapes: Shapes,
 }
 
 extends_scene!(Scene => tema3_paralelo::Scene);
@@ -37,22 +36,14 @@ impl SceneExtension for Scene {
         line: &Line<'_>,
         warnings: &mut Vec<Warning>,
     ) -> Result<bool, SceneError> {
-        let (triangles, meshes) = (self.triangles.len(), self.meshes.len());
-        let ours = self.parse_keyword(line, warnings)?;
-        if self.triangles.len() + self.meshes.len() > triangles + meshes {
-            self.material_refs.push(line.location_of(0));
-        }
-        Ok(ours)
+        self.parse_keyword(line, warnings)
     }
 
-    /// Cada triángulo y cada malla usa un material que existe.
+    /// Cada objeto añadido (de este tema o de uno posterior) usa un material
+    /// que existe.
     fn finish(&mut self, _file: &str, _warnings: &mut Vec<Warning>) -> Result<(), SceneError> {
-        let used = self
-            .triangles
-            .iter()
-            .map(|t| t.material)
-            .chain(self.meshes.iter().map(|m| m.material));
-        for (m, at) in used.zip(&self.material_refs) {
+        for (object, at) in self.shapes.with_locations() {
+            let m = object.material();
             if m >= self.materials.len() {
                 return Err(SceneError::new(
                     at.clone(),
@@ -65,6 +56,28 @@ impl SceneExtension for Scene {
 }
 
 impl Scene {
+    /// Añade un objeto leído en la línea `line` (su material es el primer
+    /// valor): el único lugar donde un objeto recibe su número.
+    pub fn add(&mut self, object: impl SceneObject, line: &Line<'_>) {
+        self.shapes.push(object, line.location_of(0));
+    }
+
+    /// El número de objeto de `shapes[i]`: después de las esferas y los
+    /// planos de la Práctica IV.
+    pub fn object_number(&self, i: usize) -> usize {
+        self.objects.len() + i
+    }
+
+    /// Los triángulos sueltos, en su orden.
+    pub fn triangles(&self) -> impl Iterator<Item = &Triangle> {
+        self.shapes.of::<Triangle>()
+    }
+
+    /// Las mallas, en su orden.
+    pub fn meshes(&self) -> impl Iterator<Item = &Mesh> {
+        self.shapes.of::<Mesh>()
+    }
+
     // ANCHOR: parse_keyword
     /// Lee una línea `triangle` o `mesh` (`Ok(false)` para cualquier otra).
     ///
@@ -83,7 +96,7 @@ impl Scene {
                 let material = line.integer(0, "el índice de material")? as usize;
                 let (v0, v1, v2) = (line.vector(1)?, line.vector(4)?, line.vector(7)?);
                 match Triangle::new(material, v0, v1, v2) {
-                    Some(triangle) => self.triangles.push(triangle),
+                    Some(triangle) => self.add(triangle, line),
                     None => warnings.push(line.warning(
                         "el triángulo no tiene área (dos vértices iguales o los tres en línea): no se puede ver y se omite",
                     )),
@@ -93,7 +106,7 @@ impl Scene {
                 let (material, file, placement, smooth) = mesh_line(line)?;
                 let mesh = load_obj(&file, material, &placement, smooth)
                     .map_err(|why| line.error_at(1, why))?;
-                self.meshes.push(mesh);
+                self.add(mesh, line);
             }
             _ => return Ok(false),
         }

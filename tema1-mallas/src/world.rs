@@ -1,23 +1,22 @@
 //! El mundo con triángulos y mallas: lo que recorre el trazador.
 
-use tema3_paralelo::{Hit, Intersect, Material, Object3D, Ray, World, practica4};
+use tema3_paralelo::{Hit, Material, Object3D, Ray, World, practica4};
 
-use crate::{Mesh, Scene, Triangle};
+use crate::{Scene, Shapes};
 
-/// Los objetos de la escena de la tesis (esferas y planos), los triángulos
-/// sueltos y las mallas, como un solo [`World`]: el trazador de Whitted, el
+/// Los objetos de la escena de la tesis (esferas y planos) y los que
+/// añaden los temas (triángulos, mallas, o una primitiva de una crate
+/// posterior), como un solo [`World`]: el trazador de Whitted, el
 /// sobremuestreo y el render en paralelo lo recorren sin cambiar.
 ///
-/// Los objetos se numeran en ese orden: primero los de la Práctica IV,
-/// luego los triángulos, luego las mallas (cada malla es un objeto).
+/// Los objetos se numeran como los numera la escena ([`Shapes`]): primero
+/// los de la Práctica IV, luego los añadidos, en el orden en que se leyeron.
 #[derive(Debug, Clone, Copy)]
 pub struct MeshWorld<'a> {
     /// Las esferas, los planos y los materiales.
     pub base: &'a practica4::Scene,
-    /// Los triángulos sueltos.
-    pub triangles: &'a [Triangle],
-    /// Las mallas.
-    pub meshes: &'a [Mesh],
+    /// Los objetos añadidos.
+    pub shapes: &'a Shapes,
 }
 
 impl<'a> MeshWorld<'a> {
@@ -25,8 +24,25 @@ impl<'a> MeshWorld<'a> {
     pub fn new(scene: &'a Scene) -> MeshWorld<'a> {
         MeshWorld {
             base: scene.world(),
-            triangles: &scene.triangles,
-            meshes: &scene.meshes,
+            shapes: &scene.shapes,
+        }
+    }
+
+    /// Cuántos objetos tiene, en total.
+    pub fn len(&self) -> usize {
+        self.base.objects.len() + self.shapes.len()
+    }
+
+    /// `true` si no tiene ningún objeto.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// El material del objeto número `object`.
+    pub fn material_of(&self, object: usize) -> usize {
+        match object.checked_sub(self.base.objects.len()) {
+            None => self.base.objects[object].material(),
+            Some(i) => self.shapes.get(i).map_or(0, |o| o.material()),
         }
     }
 }
@@ -37,29 +53,17 @@ impl World for MeshWorld<'_> {
     }
 
     // ANCHOR: closest_hit
-    /// Busca en los objetos de la escena, luego en los triángulos y luego en
-    /// las mallas: como cada búsqueda sólo acepta lo que esté más cerca que
+    /// Busca en los objetos de la escena y luego en cada objeto añadido
+    /// (cada uno prueba sus partes, p. ej. los triángulos de una malla):
+    /// como cada búsqueda sólo acepta lo que esté más cerca que
     /// `ray.distance`, lo último que se encuentra es lo más cercano.
     fn closest_hit(&self, ray: &mut Ray) -> Option<Hit> {
         let mut closest = self.base.closest_hit(ray);
         let first = self.base.objects.len();
-        for (i, triangle) in self.triangles.iter().enumerate() {
-            if let Some(h) = triangle.moller_trumbore(ray) {
+        for (i, object) in self.shapes.iter().enumerate() {
+            if let Some((part, h)) = object.closest(ray) {
                 ray.distance = h.t;
-                let point = ray.point_at(h.t);
-                let normal = triangle.get_normal(point);
-                let mut hit = Hit::new(h.t, point, normal, first + i, triangle.material());
-                hit.uv = [h.u, h.v]; // las baricéntricas: el espacio de textura (tema 4.2)
-                closest = Some(hit);
-            }
-        }
-        let first = first + self.triangles.len();
-        for (i, mesh) in self.meshes.iter().enumerate() {
-            if !mesh.may_hit(ray) {
-                continue;
-            }
-            if let Some((triangle, hit)) = mesh.closest(ray) {
-                closest = Some(mesh.hit(ray, triangle, hit, first + i));
+                closest = Some(object.hit(ray, part, h, first + i));
             }
         }
         if let Some(hit) = &closest {
@@ -75,22 +79,14 @@ impl World for MeshWorld<'_> {
             go_on = visit(m);
             go_on
         });
-        for triangle in self.triangles {
+        // Un objeto cuenta una vez, lo crucen cuantas partes lo crucen (una
+        // malla, como las dos caras de una esfera).
+        for object in self.shapes.iter() {
             if !go_on {
                 return;
             }
-            if triangle.intersect(ray).is_some() {
-                go_on = visit(triangle.material);
-            }
-        }
-        // Una malla es un objeto: su material cuenta una vez, la crucen
-        // cuantos triángulos la crucen (como las dos caras de una esfera).
-        for mesh in self.meshes {
-            if !go_on {
-                return;
-            }
-            if mesh.any_hit(ray) {
-                go_on = visit(mesh.material);
+            if object.any_hit(ray) {
+                go_on = visit(object.material());
             }
         }
     }

@@ -52,7 +52,7 @@ type Files<'a> = &'a [(&'a str, &'a str)];
 fn un_triangulo_se_lee_con_sus_vertices_y_su_normal() {
     let text = format!("{BASE}triangle 1  0 0 0  1 0 0  0 1 0\n");
     let loaded = parse_scene::<Scene>(&text, "t.txt").unwrap();
-    let t = &loaded.scene.triangles[0];
+    let t = loaded.scene.triangles().next().unwrap();
     assert_eq!((t.material, t.v1, t.normal), (1, Vector3::X, Vector3::Z));
     assert!(loaded.warnings.is_empty(), "{:?}", loaded.warnings);
 }
@@ -61,7 +61,7 @@ fn un_triangulo_se_lee_con_sus_vertices_y_su_normal() {
 fn un_triangulo_sin_area_avisa_y_se_omite() {
     let text = format!("{BASE}triangle 0  0 0 0  1 1 1  2 2 2\n");
     let loaded = parse_scene::<Scene>(&text, "t.txt").unwrap();
-    assert!(loaded.scene.triangles.is_empty());
+    assert!(loaded.scene.triangles().next().is_none());
     insta::assert_snapshot!("triangulo_sin_area", loaded.warnings[0].to_string());
 }
 
@@ -89,7 +89,7 @@ fn una_malla_se_lee_relativa_a_la_carpeta_de_la_escena_y_se_coloca() {
     );
     // Se carga desde otra carpeta de trabajo: la ruta del OBJ es la de la escena.
     let scene = load(&dir).unwrap();
-    let mesh = &scene.meshes[0];
+    let mesh = &scene.meshes().next().unwrap();
     assert_eq!((mesh.positions.len(), mesh.triangles.len()), (8, 12));
     // El cubo [0, 1]³, escalado por 2, girado 90° en x ((x, y, z) → (x, −z, y))
     // y subido 1: x ∈ [0, 2], y ∈ [−2, 0], z ∈ [1, 3].
@@ -104,7 +104,7 @@ fn una_malla_se_lee_relativa_a_la_carpeta_de_la_escena_y_se_coloca() {
 fn smooth_da_normales_por_vertice_y_un_rayo_toca_la_malla() {
     let dir = folder("suave", "mesh 1 cubo.obj smooth\n", &[("cubo.obj", CUBE)]);
     let scene = load(&dir).unwrap();
-    let mesh = &scene.meshes[0];
+    let mesh = &scene.meshes().next().unwrap();
     assert_eq!(mesh.normals.len(), 8);
     // En la esquina (1, 1, 1) la normal promedio apunta en diagonal hacia fuera.
     let corner = mesh

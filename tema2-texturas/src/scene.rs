@@ -81,8 +81,7 @@ impl SceneExtension for Scene {
             .objects
             .iter()
             .map(|o| o.material())
-            .chain(self.triangles.iter().map(|t| t.material))
-            .chain(self.meshes.iter().map(|m| m.material))
+            .chain(self.shapes.iter().map(|o| o.material()))
             .filter_map(|m| materials.get(m))
             .map(|m| m.transmit);
         let n = f64::from(self.oversampling);

@@ -1,7 +1,7 @@
 //! El mundo con texturas: el de cualquier escena, con el color de cada
 //! punto tomado de su textura.
 
-use tema1_mallas::{Camera, Hit, Material, Mesh, Object, Ray, Triangle, World};
+use tema1_mallas::{Camera, Hit, Material, Object, Ray, World};
 
 use crate::{Scene, Texture, plane_uv, sphere_density, sphere_uv};
 
@@ -28,7 +28,9 @@ pub struct Textured<'a, W> {
     /// demás (triángulos, mallas) traen su `uv` en el [`Hit`].
     pub objects: &'a [Object],
     /// Unidades de `(u, v)` por unidad de longitud de cada objeto del
-    /// mundo, en el orden de [`Hit::object`].
+    /// mundo, en el orden de [`Hit::object`] (la numeración de la escena,
+    /// [`tema1_mallas::Shapes`]; [`tema1_mallas::SceneObject::uv_density`]
+    /// para lo añadido).
     pub density: Vec<f64>,
     /// La posición del ojo.
     pub eye: tema1_mallas::Vector3,
@@ -44,16 +46,17 @@ impl<'a, W: World> Textured<'a, W> {
         let textures = (0..scene.materials.len())
             .map(|m| scene.texture_of(m))
             .collect();
-        let mut density: Vec<f64> = scene
+        // Un número por objeto, en la numeración de la escena: las
+        // esferas y los planos de la Práctica IV, luego los añadidos.
+        let density = scene
             .objects
             .iter()
             .map(|o| match o {
                 Object::Sphere(s) => sphere_density(s),
                 Object::Plane(_) => 1.0,
             })
+            .chain(scene.shapes.iter().map(|o| o.uv_density()))
             .collect();
-        density.extend(scene.triangles.iter().map(triangle_density));
-        density.extend(scene.meshes.iter().map(mesh_density));
         // Un píxel mide |vhor| a la distancia focal f1 (Práctica IV); con
         // sobremuestreo, cada muestra cubre 1/N del píxel por lado.
         let spread =
@@ -66,31 +69,6 @@ impl<'a, W: World> Textured<'a, W> {
             eye: camera.position,
             spread,
         }
-    }
-}
-
-/// `(u, v)` baricéntricas por unidad de longitud en un triángulo: la
-/// inversa de su tamaño, √(2·área).
-fn triangle_density(t: &Triangle) -> f64 {
-    1.0 / (t.v1 - t.v0).cross(t.v2 - t.v0).module().sqrt()
-}
-
-/// En una malla con `vt`, √(área en uv / área en el espacio); sin `vt`, las
-/// baricéntricas de un triángulo de tamaño medio.
-fn mesh_density(m: &Mesh) -> f64 {
-    let (mut world, mut uv) = (0.0, 0.0);
-    for (i, tri) in m.triangles.iter().enumerate() {
-        let [a, b, c] = m.vertices(i);
-        world += (b - a).cross(c - a).module();
-        if !m.texcoords.is_empty() {
-            let [ta, tb, tc] = tri.map(|k| m.texcoords[k as usize]);
-            uv += ((tb[0] - ta[0]) * (tc[1] - ta[1]) - (tc[0] - ta[0]) * (tb[1] - ta[1])).abs();
-        }
-    }
-    if m.texcoords.is_empty() {
-        1.0 / (world / m.triangles.len().max(1) as f64).sqrt()
-    } else {
-        (uv / world).sqrt()
     }
 }
 
@@ -117,8 +95,7 @@ impl<W: World> World for Textured<'_, W> {
         let to_point = hit.point - self.eye;
         let distance = to_point.module();
         let cos = (hit.normal.dot(to_point) / distance).abs().max(0.01);
-        let footprint =
-            self.spread * distance / cos * self.density.get(hit.object).copied().unwrap_or(1.0);
+        let footprint = self.spread * distance / cos * self.density[hit.object];
         material.color = texture.color(uv, hit.point, footprint);
         material
     }

@@ -6,8 +6,8 @@
 //! esperado se deduce a mano en el comentario.
 
 use tema2_texturas::{
-    Color, Filter, Level, MeshWorld, MipMap, Plane, Ray, Sphere, Triangle, Vector3, World, Wrap,
-    plane_uv, sphere_uv, tema1_mallas::practica4,
+    Color, Filter, Level, MeshWorld, MipMap, Plane, Ray, Shapes, Sphere, Triangle, Vector3, World,
+    Wrap, plane_uv, sphere_uv, tema1_mallas::practica4,
 };
 
 /// Una textura gris de `width × height` con estos valores, fila por fila
@@ -278,8 +278,7 @@ fn fila_09_coordenadas_de_puntos_del_plano_y_del_triangulo() {
     let triangles = [t];
     let world = MeshWorld {
         base: &base,
-        triangles: &triangles,
-        meshes: &[],
+        shapes: &Shapes::from_objects(triangles),
     };
     let mut ray = Ray::new(Vector3::new(0.25, 0.5, 1.0), -Vector3::Z);
     let hit = world.closest_hit(&mut ray).expect("toca el triángulo");

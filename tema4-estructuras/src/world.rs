@@ -1,8 +1,10 @@
 //! El mundo con una estructura de aceleración: lo que recorre el trazador.
 
+use std::any::Any;
+
 use tema1_mallas::{
-    Hit, Intersect, Material, MeshWorld, Object, Object3D, Plane, Ray, Sphere, Triangle,
-    TriangleHit, Vector3, World, watertight,
+    Hit, Material, Mesh, MeshWorld, Object, Plane, Ray, SceneObject, Sphere, Triangle, TriangleHit,
+    Vector3, World, intersect_object, object_bounds, object_hit, watertight,
 };
 
 use crate::aabb::Aabb;
@@ -54,9 +56,11 @@ impl Structure {
 }
 
 /// La forma de una primitiva, con lo justo para intersectarla con la misma
-/// prueba que usa la fuerza bruta.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Shape {
+/// prueba que usa la fuerza bruta. Las primitivas de la tesis y del tema 4.1
+/// se copian (para no pasar por una llamada dinámica en cada prueba); lo que
+/// añada una crate posterior se prueba por su [`SceneObject`].
+#[derive(Debug, Clone, Copy)]
+pub enum Shape<'a> {
     /// Una esfera de la escena.
     Sphere(Sphere),
     /// Un plano de la escena (no tiene caja: se queda fuera del árbol).
@@ -65,41 +69,49 @@ pub enum Shape {
     Loose([Vector3; 3]),
     /// Un triángulo de una malla (la prueba estanca, como [`tema1_mallas::Mesh::closest`]).
     Mesh([Vector3; 3]),
+    /// La parte `.1` de otro objeto (de una crate posterior).
+    Other(&'a dyn SceneObject, usize),
 }
 
 /// Una primitiva y su lugar en el orden de la fuerza bruta: `key` es
-/// `objeto << 32 | triángulo` (el triángulo, dentro de una malla; 0 si no).
-/// Ante dos choques a la misma distancia gana la de `key` menor, como en la
-/// fuerza bruta, que prueba en ese orden y sólo acepta lo estrictamente más
-/// cercano.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Primitive {
+/// `objeto << 32 | parte` (la parte, p. ej. el triángulo dentro de una
+/// malla; 0 si el objeto tiene una sola). Ante dos choques a la misma
+/// distancia gana la de `key` menor, como en la fuerza bruta, que prueba en
+/// ese orden y sólo acepta lo estrictamente más cercano.
+#[derive(Debug, Clone, Copy)]
+pub struct Primitive<'a> {
     /// La forma.
-    pub shape: Shape,
+    pub shape: Shape<'a>,
     /// El orden de la fuerza bruta.
     pub key: u64,
 }
 
-impl Primitive {
+impl Primitive<'_> {
     /// El índice del objeto en la escena (una malla es un objeto).
     pub fn object(&self) -> usize {
         (self.key >> 32) as usize
+    }
+
+    /// La parte dentro del objeto.
+    pub fn part(&self) -> usize {
+        self.key as u32 as usize
     }
 
     /// Su caja, un poco agrandada ([`Aabb::padded`]); la de un plano no es
     /// finita.
     pub fn bounds(&self) -> Aabb {
         match self.shape {
-            Shape::Sphere(s) => {
-                let r = Vector3::new(s.radius, s.radius, s.radius);
-                Aabb {
-                    lo: s.center - r,
-                    hi: s.center + r,
-                }
-                .padded()
-            }
+            Shape::Sphere(s) => exact(object_bounds(&Object::Sphere(s))).padded(),
             Shape::Plane(_) => Aabb::EMPTY,
             Shape::Loose(v) | Shape::Mesh(v) => Aabb::of_points(&v).padded(),
+            Shape::Other(o, part) => {
+                let b = exact(o.part_bounds(part));
+                if b.is_finite() {
+                    b.padded()
+                } else {
+                    Aabb::EMPTY
+                }
+            }
         }
     }
 
@@ -107,10 +119,9 @@ impl Primitive {
     /// un triángulo, las coordenadas baricéntricas.
     #[inline]
     pub fn intersect(&self, ray: &Ray) -> Option<TriangleHit> {
-        let only_t = |t| TriangleHit { t, u: 0.0, v: 0.0 };
         match self.shape {
-            Shape::Sphere(s) => Object::Sphere(s).intersect(ray).map(only_t),
-            Shape::Plane(p) => Object::Plane(p).intersect(ray).map(only_t),
+            Shape::Sphere(s) => intersect_object(&Object::Sphere(s), ray),
+            Shape::Plane(p) => intersect_object(&Object::Plane(p), ray),
             Shape::Loose([v0, v1, v2]) => Triangle {
                 material: 0,
                 v0,
@@ -120,8 +131,14 @@ impl Primitive {
             }
             .moller_trumbore(ray),
             Shape::Mesh([a, b, c]) => watertight(a, b, c, ray),
+            Shape::Other(o, part) => o.intersect_part(part, ray),
         }
     }
+}
+
+/// La caja `(mínimo, máximo)` de un [`SceneObject`] como [`Aabb`].
+fn exact((lo, hi): (Vector3, Vector3)) -> Aabb {
+    Aabb { lo, hi }
 }
 
 /// El siguiente número de punto flotante hacia +∞ (para `t ≥ 0` finito).
@@ -144,7 +161,7 @@ impl Best {
     /// Prueba `p`: acepta lo más cercano y, a la misma distancia, lo que va
     /// antes en el orden de la fuerza bruta. Devuelve la mejor distancia.
     #[inline]
-    fn test(&mut self, p: &Primitive, ray: &Ray) -> f64 {
+    fn test(&mut self, p: &Primitive<'_>, ray: &Ray) -> f64 {
         let distance = if p.key < self.key {
             next_up(self.t)
         } else {
@@ -169,13 +186,13 @@ enum Tree {
 }
 
 #[derive(Debug)]
-struct Index {
+struct Index<'a> {
     /// Lo que no tiene caja finita (los planos, algo con coordenadas
     /// infinitas): se prueba siempre, antes del árbol.
-    unbounded: Vec<Primitive>,
+    unbounded: Vec<Primitive<'a>>,
     /// Lo que está en el árbol (en el orden de la BVH o del árbol k-d, si es
     /// uno de ellos).
-    primitives: Vec<Primitive>,
+    primitives: Vec<Primitive<'a>>,
     tree: Tree,
 }
 
@@ -193,7 +210,7 @@ pub struct StructuredWorld<'a> {
     /// estructura es [`Structure::None`].
     pub brute: MeshWorld<'a>,
     structure: Structure,
-    index: Option<Index>,
+    index: Option<Index<'a>>,
 }
 
 impl<'a> StructuredWorld<'a> {
@@ -227,7 +244,7 @@ impl<'a> StructuredWorld<'a> {
     pub fn memory_bytes(&self) -> usize {
         self.index.as_ref().map_or(0, |ix| {
             let prims =
-                (ix.primitives.len() + ix.unbounded.len()) * std::mem::size_of::<Primitive>();
+                (ix.primitives.len() + ix.unbounded.len()) * std::mem::size_of::<Primitive<'_>>();
             prims
                 + match &ix.tree {
                     Tree::Bvh(b) => b.memory_bytes(),
@@ -237,7 +254,7 @@ impl<'a> StructuredWorld<'a> {
         })
     }
 
-    fn index(brute: &MeshWorld<'_>, structure: Structure) -> Index {
+    fn index(brute: &MeshWorld<'a>, structure: Structure) -> Index<'a> {
         let all = primitives(brute);
         let (mut bounded, mut unbounded) = (Vec::with_capacity(all.len()), Vec::new());
         let mut boxes = Vec::with_capacity(all.len());
@@ -246,9 +263,9 @@ impl<'a> StructuredWorld<'a> {
             if b.is_finite() {
                 bounded.push(p);
                 boxes.push(b);
-            } else if !matches!(p.shape, Shape::Mesh(_) | Shape::Loose(_)) || !b.is_empty() {
-                // Un triángulo sin ninguna coordenada que sea número nunca
-                // se toca; lo demás sin caja finita se prueba siempre.
+            } else if matches!(p.shape, Shape::Sphere(_) | Shape::Plane(_)) || !b.is_empty() {
+                // Una parte sin ninguna coordenada que sea número nunca se
+                // toca; lo demás sin caja finita se prueba siempre.
                 unbounded.push(p);
             }
         }
@@ -277,43 +294,26 @@ impl<'a> StructuredWorld<'a> {
         }
     }
 
-    /// El material del objeto `object`.
-    fn material_of(&self, object: usize) -> usize {
-        let w = &self.brute;
-        let (n, t) = (w.base.objects.len(), w.triangles.len());
-        if object < n {
-            w.base.objects[object].material()
-        } else if object < n + t {
-            w.triangles[object - n].material
-        } else {
-            w.meshes[object - n - t].material
-        }
-    }
-
     /// El choque del trazador a partir del mejor encontrado: el mismo
     /// [`Hit`] que arma [`MeshWorld::closest_hit`].
     fn hit(&self, ray: &Ray, key: u64, h: TriangleHit) -> Hit {
         let w = &self.brute;
         let object = (key >> 32) as usize;
-        let (n, t) = (w.base.objects.len(), w.triangles.len());
-        let point = ray.point_at(h.t);
-        if object < n {
-            let o = &w.base.objects[object];
-            Hit::new(h.t, point, o.get_normal(point), object, o.material())
-        } else if object < n + t {
-            let tr = &w.triangles[object - n];
-            let mut hit = Hit::new(h.t, point, tr.get_normal(point), object, tr.material);
-            hit.uv = [h.u, h.v]; // las baricéntricas, como MeshWorld (tema 4.2)
-            hit
-        } else {
-            let mesh = &w.meshes[object - n - t];
-            mesh.hit(ray, key as u32 as usize, h, object)
+        match object.checked_sub(w.base.objects.len()) {
+            None => object_hit(&w.base.objects[object], ray, h.t, object),
+            Some(i) => {
+                let o = w
+                    .shapes
+                    .get(i)
+                    .expect("la clave es de un objeto de la escena");
+                o.hit(ray, key as u32 as usize, h, object)
+            }
         }
     }
 }
 
-/// Cuántas primitivas acotadas (esferas, triángulos sueltos y de mallas)
-/// tiene el mundo.
+/// Cuántas primitivas acotadas (esferas, triángulos sueltos y de mallas,
+/// partes acotadas de otros objetos) tiene el mundo.
 pub fn bounded_count(w: &MeshWorld<'_>) -> usize {
     let spheres = w
         .base
@@ -321,11 +321,12 @@ pub fn bounded_count(w: &MeshWorld<'_>) -> usize {
         .iter()
         .filter(|o| matches!(o, Object::Sphere(_)))
         .count();
-    spheres + w.triangles.len() + w.meshes.iter().map(|m| m.triangles.len()).sum::<usize>()
+    spheres + w.shapes.bounded_parts()
 }
 
-/// Todas las primitivas del mundo, en el orden de la fuerza bruta.
-pub fn primitives(w: &MeshWorld<'_>) -> Vec<Primitive> {
+/// Todas las primitivas del mundo, en el orden de la fuerza bruta: la
+/// numeración de la escena ([`tema1_mallas::Shapes`]), parte por parte.
+pub fn primitives<'a>(w: &MeshWorld<'a>) -> Vec<Primitive<'a>> {
     let mut out = Vec::new();
     for (i, o) in w.base.objects.iter().enumerate() {
         let shape = match *o {
@@ -337,21 +338,24 @@ pub fn primitives(w: &MeshWorld<'_>) -> Vec<Primitive> {
             key: (i as u64) << 32,
         });
     }
-    let first = w.base.objects.len();
-    for (i, t) in w.triangles.iter().enumerate() {
-        out.push(Primitive {
-            shape: Shape::Loose([t.v0, t.v1, t.v2]),
-            key: ((first + i) as u64) << 32,
-        });
-    }
-    let first = first + w.triangles.len();
-    for (m, mesh) in w.meshes.iter().enumerate() {
-        let object = ((first + m) as u64) << 32;
-        for i in 0..mesh.triangles.len() {
+    for (i, o) in w.shapes.iter().enumerate() {
+        let object = (w.base.objects.len() + i) as u64;
+        let any: &dyn Any = o;
+        if let Some(t) = any.downcast_ref::<Triangle>() {
             out.push(Primitive {
-                shape: Shape::Mesh(mesh.vertices(i)),
-                key: object | i as u64,
+                shape: Shape::Loose([t.v0, t.v1, t.v2]),
+                key: object << 32,
             });
+        } else if let Some(mesh) = any.downcast_ref::<Mesh>() {
+            out.extend((0..mesh.triangles.len()).map(|p| Primitive {
+                shape: Shape::Mesh(mesh.vertices(p)),
+                key: object << 32 | p as u64,
+            }));
+        } else {
+            out.extend((0..o.parts()).map(|p| Primitive {
+                shape: Shape::Other(o, p),
+                key: object << 32 | p as u64,
+            }));
         }
     }
     out
@@ -396,7 +400,7 @@ impl World for StructuredWorld<'_> {
             // Sin estructura y sin triángulos (las escenas de la tesis): la
             // escena de la Práctica IV directamente, sin las capas del
             // capítulo 4 (el mismo resultado, ~10 % menos de instrucciones).
-            if self.brute.triangles.is_empty() && self.brute.meshes.is_empty() {
+            if self.brute.shapes.is_empty() {
                 return self.brute.base.closest_hit(ray);
             }
             return self.brute.closest_hit(ray);
@@ -425,13 +429,13 @@ impl World for StructuredWorld<'_> {
 
     fn for_each_blocker(&self, ray: &Ray, visit: &mut dyn FnMut(usize) -> bool) {
         let Some(ix) = &self.index else {
-            if self.brute.triangles.is_empty() && self.brute.meshes.is_empty() {
+            if self.brute.shapes.is_empty() {
                 return self.brute.base.for_each_blocker(ray, visit);
             }
             return self.brute.for_each_blocker(ray, visit);
         };
         let mut seen = Seen::default();
-        let mut check = |p: &Primitive| {
+        let mut check = |p: &Primitive<'_>| {
             if p.intersect(ray).is_none() {
                 return true;
             }
@@ -442,7 +446,7 @@ impl World for StructuredWorld<'_> {
             if !seen.insert(p.object()) {
                 return true;
             }
-            visit(self.material_of(p.object()))
+            visit(self.brute.material_of(p.object()))
         };
         for p in &ix.unbounded {
             if !check(p) {

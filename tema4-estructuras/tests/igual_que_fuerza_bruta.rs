@@ -7,7 +7,7 @@
 
 use proptest::prelude::*;
 use tema4_estructuras::{
-    Material, Mesh, MeshWorld, Object, OctreeParams, Plane, Ray, Sphere, Structure,
+    Material, Mesh, MeshWorld, Object, OctreeParams, Plane, Ray, Shapes, Sphere, Structure,
     StructuredWorld, Triangle, Vector3, World, practica4,
 };
 
@@ -130,8 +130,7 @@ proptest! {
     ) {
         let brute = MeshWorld {
             base: &parts.base,
-            triangles: &parts.triangles,
-            meshes: &parts.meshes,
+            shapes: &Shapes::from_objects(parts.triangles.clone()).and(parts.meshes.clone()),
         };
         for structure in structures() {
             let world = StructuredWorld::new(brute, structure);

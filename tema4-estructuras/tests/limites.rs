@@ -2,7 +2,8 @@
 //! NaN) y el mundo da lo mismo que la fuerza bruta.
 
 use tema4_estructuras::{
-    Mesh, MeshWorld, Object, Ray, Sphere, Structure, StructuredWorld, Vector3, World, practica4,
+    Mesh, MeshWorld, Object, Ray, Shapes, Sphere, Structure, StructuredWorld, Vector3, World,
+    practica4,
 };
 
 fn all_structures() -> [Structure; 3] {
@@ -27,8 +28,7 @@ fn rays() -> Vec<Ray> {
 fn check(name: &str, base: &practica4::Scene, meshes: &[Mesh]) {
     let brute = MeshWorld {
         base,
-        triangles: &[],
-        meshes,
+        shapes: &Shapes::from_objects(meshes.iter().cloned()),
     };
     for structure in all_structures() {
         let world = StructuredWorld::new(brute, structure);
@@ -132,8 +132,7 @@ fn una_rejilla_de_cien_mil_triangulos_construye_y_acota_la_memoria() {
     let base = practica4::Scene::default();
     let brute = MeshWorld {
         base: &base,
-        triangles: &[],
-        meshes: &meshes,
+        shapes: &Shapes::from_objects(meshes.clone()),
     };
     for structure in all_structures() {
         let world = StructuredWorld::new(brute, structure);
@@ -186,8 +185,7 @@ fn un_rayo_trazado_en_medio_no_repite_bloqueadores() {
     base.objects = objects;
     let brute = MeshWorld {
         base: &base,
-        triangles: &[],
-        meshes: &[],
+        shapes: &Shapes::default(),
     };
     for structure in [Structure::KdTree, Structure::Octree(None), Structure::Bvh] {
         let world = StructuredWorld::new(brute, structure);
@@ -240,8 +238,7 @@ fn dos_mil_esferas_al_azar_dan_lo_mismo_que_la_fuerza_bruta() {
         .collect();
     let brute = MeshWorld {
         base: &base,
-        triangles: &[],
-        meshes: &[],
+        shapes: &Shapes::default(),
     };
     let rays: Vec<Ray> = (0..400)
         .map(|_| {
@@ -291,8 +288,7 @@ fn cuatro_hilos_a_la_vez_dan_lo_mismo_que_la_fuerza_bruta() {
         .collect();
     let brute = MeshWorld {
         base: &base,
-        triangles: &[],
-        meshes: &[],
+        shapes: &Shapes::default(),
     };
     let rays: Vec<Ray> = (0..2000)
         .map(|k| {

@@ -25,8 +25,8 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use tema4_estructuras::{
-    Mesh, MeshWorld, Object, Placement, Ray, Scene, Sphere, Structure, StructuredWorld, Vector3,
-    World, bounded_count, load_obj, parse_scene, practica4,
+    Mesh, MeshWorld, Object, Placement, Ray, Scene, Shapes, Sphere, Structure, StructuredWorld,
+    Vector3, World, bounded_count, load_obj, parse_scene, practica4,
 };
 
 /// Rayos por escena: una rejilla de `SIDE × SIDE` desde la cámara.
@@ -296,10 +296,10 @@ fn main() {
         let mut base = practica4::Scene::default();
         base.objects = sphereflake(level);
         let (lo, hi) = (Vector3::new(-2.0, -2.0, -2.0), Vector3::new(2.0, 2.0, 2.0));
+        let none = Shapes::default();
         let world = MeshWorld {
             base: &base,
-            triangles: &[],
-            meshes: &[],
+            shapes: &none,
         };
         measure(
             &format!("sphereflake nivel {level}"),
@@ -321,16 +321,22 @@ fn main() {
         let obj = unpack(path, &work);
         let mesh: Mesh = load_obj(&obj, 0, &Placement::default(), false).expect("OBJ válido");
         let rays = camera_rays(mesh.bounds.0, mesh.bounds.1);
-        let meshes = [mesh];
+        let meshes = Shapes::from_objects([mesh]);
         let world = MeshWorld {
             base: &base,
-            triangles: &[],
-            meshes: &meshes,
+            shapes: &meshes,
         };
         let name = obj.file_stem().unwrap().to_string_lossy().into_owned();
         measure(&name, world, &rays, &mut rows);
         let ours = StructuredWorld::new(world, Structure::Bvh);
-        measure_obvhs(&name, &meshes[0], &rays, &ours, &mut rows, &mut agreements);
+        measure_obvhs(
+            &name,
+            meshes.of::<Mesh>().next().unwrap(),
+            &rays,
+            &ours,
+            &mut rows,
+            &mut agreements,
+        );
     }
     let out = root.join("docs/libro/estructuras");
     std::fs::create_dir_all(&out).expect("se puede crear docs/libro/estructuras");

@@ -54,8 +54,7 @@ fn main() -> ExitCode {
     // los suyos), rayos por segundo y cuántos rayos dan lo mismo.
     let peer = medidas::Obvhs::build(
         scene
-            .meshes
-            .iter()
+            .meshes()
             .flat_map(|m| (0..m.triangles.len()).map(move |i| m.vertices(i))),
     );
     let obvhs_build_s = peer.build_s;
@@ -80,8 +79,8 @@ fn main() -> ExitCode {
             _ => false,
         });
     });
-    let triangles: usize = scene.meshes.iter().map(|m| m.triangles.len()).sum();
-    println!("triangulos={}", triangles + scene.triangles.len());
+    let triangles: usize = scene.meshes().map(|m| m.triangles.len()).sum();
+    println!("triangulos={}", triangles + scene.triangles().count());
     println!("lectura_s={read_s:.3}");
     println!("construccion_s={build_s:.3}");
     println!("rayos={rays}");
