@@ -52,7 +52,9 @@ impl SceneObject for Disc {
     fn describe(&self, out: &mut dyn FnMut(f64)) {
         out(self.material as f64);
         let (c, n) = (self.center, self.normal);
-        [c.x, c.y, c.z, n.x, n.y, n.z, self.radius].into_iter().for_each(out);
+        [c.x, c.y, c.z, n.x, n.y, n.z, self.radius]
+            .into_iter()
+            .for_each(out);
     }
 
     fn memory_bytes(&self) -> usize {
@@ -88,10 +90,15 @@ impl SceneExtension for Scene {
             .try_normalize()
             .ok_or_else(|| line.error_at(4, "la normal del disco no puede ser cero"))?;
         let radius = line.number(7)?;
-        if !(radius > 0.0) {
+        if radius.is_nan() || radius <= 0.0 {
             return Err(line.error_at(7, "el radio del disco debe ser positivo"));
         }
-        let disc = Disc { material, center, normal, radius };
+        let disc = Disc {
+            material,
+            center,
+            normal,
+            radius,
+        };
         self.add(disc, line);
         Ok(true)
     }

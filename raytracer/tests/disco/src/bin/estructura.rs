@@ -11,5 +11,8 @@ fn main() {
     let mut ray = Ray::from_unit(scene.cam_pos, scene.camera.direction(x, y));
     let hit = world.closest_hit(&mut ray).map(|h| h.object);
     let name = world.inner.structure().name();
-    println!("{name} {hit:?} {}", scene.objects.len() + scene.shapes.len());
+    println!(
+        "{name} {hit:?} {}",
+        scene.objects.len() + scene.shapes.len()
+    );
 }
