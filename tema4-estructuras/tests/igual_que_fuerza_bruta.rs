@@ -7,9 +7,42 @@
 
 use proptest::prelude::*;
 use tema4_estructuras::{
-    Material, Mesh, MeshWorld, Object, OctreeParams, Plane, Ray, Shapes, Sphere, Structure,
-    StructuredWorld, Triangle, Vector3, World, practica4,
+    Hit, Material, Mesh, MeshWorld, Object, OctreeParams, Plane, Ray, SceneObject, Shapes, Sphere,
+    Structure, StructuredWorld, Triangle, TriangleHit, Vector3, World, practica4,
 };
+
+/// Una primitiva que no es del cuaderno (como la de una crate posterior):
+/// las estructuras la ven sólo por [`SceneObject`] (`Shape::Other`). Es un
+/// triángulo por dentro, para saber qué debe dar.
+#[derive(Debug, Clone, Copy)]
+struct Foreign(Triangle);
+
+impl SceneObject for Foreign {
+    fn kind(&self) -> &'static str {
+        "ajeno"
+    }
+    fn material(&self) -> usize {
+        self.0.material
+    }
+    fn part_bounds(&self, part: usize) -> (Vector3, Vector3) {
+        self.0.part_bounds(part)
+    }
+    fn intersect_part(&self, part: usize, ray: &Ray) -> Option<TriangleHit> {
+        self.0.intersect_part(part, ray)
+    }
+    fn hit(&self, ray: &Ray, part: usize, h: TriangleHit, object: usize) -> Hit {
+        self.0.hit(ray, part, h, object)
+    }
+    fn uv_density(&self) -> f64 {
+        self.0.uv_density()
+    }
+    fn describe(&self, out: &mut dyn FnMut(f64)) {
+        self.0.describe(out);
+    }
+    fn memory_bytes(&self) -> usize {
+        self.0.memory_bytes()
+    }
+}
 
 /// Una coordenada de la rejilla: medios enteros entre −4 y 4.
 fn coord() -> impl Strategy<Value = f64> {
@@ -130,8 +163,26 @@ proptest! {
     ) {
         let brute = MeshWorld {
             base: &parts.base,
-            shapes: &Shapes::from_objects(parts.triangles.clone()).and(parts.meshes.clone()),
+            shapes: &Shapes::from_objects(parts.triangles.clone())
+                .and(parts.meshes.clone())
+                .and(parts.triangles.iter().map(|&t| Foreign(t))),
         };
+        // Además de los rayos al azar, uno desde cada origen hacia cada
+        // vértice de las mallas: un vértice sobre una cara de la caja de su
+        // malla es lo que la caja sin agrandar descartaba por un ulp.
+        let mut rays = rays;
+        let aimed: Vec<_> = rays
+            .iter()
+            .flat_map(|&(origin, _, limit)| {
+                parts.meshes.iter().flat_map(move |m| {
+                    m.positions.iter().take(6).filter_map(move |&v| {
+                        (v - origin).try_normalize().map(|d| (origin, d, limit))
+                    })
+                })
+            })
+            .take(48)
+            .collect();
+        rays.extend(aimed);
         for structure in structures() {
             let world = StructuredWorld::new(brute, structure);
             for &(origin, direction, limit) in &rays {
