@@ -1,7 +1,5 @@
 #![doc = include_str!("../README.md")]
 
-pub mod check;
-
 use std::fmt;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 

@@ -4,8 +4,9 @@
 //!
 //! Cada renglón de la tabla es su propio `#[test]`.
 
+use apoyo::check::{Row, Show};
+use apoyo::test;
 use practica1_vector::Vector3;
-use practica1_vector::check::{Row, Show};
 use proptest::prelude::*;
 
 fn v(x: f64, y: f64, z: f64) -> Vector3 {
@@ -184,6 +185,7 @@ fn fila_20_normalizacion_conserva_la_direccion() {
 /// tras los `fila_…`).
 mod propiedades {
     use super::*;
+    use apoyo::test;
 
     // ---------------------------------------------------------------------------
     // Leyes algebraicas con entradas aleatorias acotadas y finitas

@@ -1,7 +1,6 @@
 #![doc = include_str!("../README.md")]
 
 mod color;
-pub mod golden;
 mod image;
 mod material;
 
@@ -12,5 +11,3 @@ pub use material::Material;
 /// La práctica anterior, para quien quiera nombrarla: `practica2_color::practica1::Vector3`.
 pub use practica1_vector as practica1;
 pub use practica1_vector::Vector3;
-/// Los mensajes de las tablas de pruebas (de la Práctica I), para todas las prácticas.
-pub use practica1_vector::check;

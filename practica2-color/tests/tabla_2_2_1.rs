@@ -5,7 +5,8 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use practica2_color::check::Row;
+use apoyo::check::Row;
+use apoyo::test;
 use practica2_color::{Color, Image, ImageError, Material};
 
 /// La imagen de 3×2 que sustituye a la prueba de la tesis (fe de erratas II-8):

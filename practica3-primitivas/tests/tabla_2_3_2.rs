@@ -2,7 +2,8 @@
 //! comprobar (fe de erratas III-4): normales de la esfera y del plano,
 //! la convención `n·p + d = 0` y los datos imposibles.
 
-use practica3_primitivas::check::{Debugged, Row};
+use apoyo::check::{Debugged, Row};
+use apoyo::test;
 use practica3_primitivas::{GeometryError, Object, Object3D, Plane, Sphere, Vector3};
 use proptest::prelude::*;
 
@@ -246,6 +247,7 @@ fn fila_18_lista_de_objetos_mezclados() {
 /// tabla (los nombres `propiedades::…` se ordenan tras los `fila_…`).
 mod propiedades {
     use super::*;
+    use apoyo::test;
 
     fn vector(r: f64) -> impl Strategy<Value = Vector3> {
         (-r..r, -r..r, -r..r).prop_map(|(x, y, z)| v(x, y, z))

@@ -11,7 +11,8 @@
 // es 1/√2 redondeado), y se comparan con tolerancia.
 #![allow(clippy::approx_constant)]
 
-use practica4_escena::check::Row;
+use apoyo::check::Row;
+use apoyo::test;
 use practica4_escena::{Loaded, Material, Object, Scene, Vector3, parse_scene};
 
 const FILE: &str = concat!(

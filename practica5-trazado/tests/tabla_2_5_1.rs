@@ -4,7 +4,8 @@
 //! La tabla impresa sólo trae la entrada «Esfera 1 3 3.0 1.5 0.8 1.0», con un
 //! número de más y sin salida esperada (fe de erratas V-9).
 
-use practica5_trazado::check::Row;
+use apoyo::check::Row;
+use apoyo::test;
 use practica5_trazado::{
     Intersect, Object, Object3D, Plane, Ray, Scene, Sphere, Vector3, World, parse_scene,
 };
@@ -20,7 +21,7 @@ fn fila(n: u32, what: &str) -> Row {
 }
 
 /// Como `assert_relative_eq!(a, b, epsilon = EPS)`.
-fn close<T: approx::RelativeEq<Epsilon = f64> + practica5_trazado::check::Show>(
+fn close<T: approx::RelativeEq<Epsilon = f64> + apoyo::check::Show>(
     row: &Row,
     obtained: T,
     expected: T,

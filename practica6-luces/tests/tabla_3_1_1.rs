@@ -12,7 +12,8 @@
 //! el valor que da el programa de la tesis (ANEXO), que cuenta objetos detrás
 //! de la luz (VI-1) y depende del orden del archivo (VI-2).
 
-use practica6_luces::check::{Debugged, Row};
+use apoyo::check::{Debugged, Row};
+use apoyo::test;
 use practica6_luces::{
     Light, LightType, Ray, Scene, SceneError, Vector3, Warning, World, calculate_shadow,
     offset_point, parse_scene,

@@ -11,7 +11,8 @@
 // 1/√2 redondeado): así se leen igual que en la fe de erratas.
 #![allow(clippy::approx_constant)]
 
-use practica7_phong::check::{Row, Show};
+use apoyo::check::{Row, Show};
+use apoyo::test;
 use practica7_phong::{
     Color, Hit, Light, LightType, Material, PhongShading, Ray, Raytracer, Scene, Vector3, World,
     calculate_shadow, facing_normal, offset_point, parse_scene, phong, render_with,

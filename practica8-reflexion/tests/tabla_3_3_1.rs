@@ -26,8 +26,9 @@
 use std::cell::RefCell;
 use std::path::Path;
 
-use practica8_reflexion::check::{Row, Show};
-use practica8_reflexion::golden::assert_golden;
+use apoyo::check::{Row, Show};
+use apoyo::golden::assert_golden;
+use apoyo::test;
 use practica8_reflexion::{
     Camera, Color, DEFAULT_DEPTH, Hit, Intersect, LitScene, Loaded, MAX_DEPTH, Material, Ray,
     Raytracer, Scene, Sphere, Vector3, Whitted, World, offset_point, parse_scene, practica4,
@@ -701,6 +702,7 @@ fn fila_17_el_trazador_usa_la_camara_de_la_escena() {
 
 mod propiedades {
     use super::*;
+    use apoyo::test;
 
     /// Una normal unitaria cualquiera.
     fn normal() -> impl Strategy<Value = Vector3> {

@@ -18,8 +18,9 @@
 use std::cell::RefCell;
 use std::path::Path;
 
-use practica9_oversampling::check::{Row, Show};
-use practica9_oversampling::golden::assert_golden;
+use apoyo::check::{Row, Show};
+use apoyo::golden::assert_golden;
+use apoyo::test;
 use practica9_oversampling::{
     Camera, Color, Image, MAX_OVERSAMPLING, Oversampled, Ray, Raycaster, Raytracer, Scene,
     SceneKeywords, Vector3, Whitted, parse_scene, practica4,
@@ -660,6 +661,7 @@ fn fila_14_figura_3_5_5_oversampling_1_y_4() {
 /// (los nombres `propiedades::…` se ordenan tras los `fila_…`).
 mod propiedades {
     use super::*;
+    use apoyo::test;
 
     proptest! {
         // Sin archivo de regresiones (proptest no encuentra `lib.rs` desde

@@ -18,7 +18,8 @@
 
 use std::path::{Path, PathBuf};
 
-use proyecto1::golden::{GOLDEN_TOLERANCE, write_failure_images};
+use apoyo::golden::{Compare, GOLDEN_TOLERANCE, write_failure_images};
+use apoyo::test;
 use proyecto1::{Color, Image, Raycaster, Scene, load_scene, render_with};
 
 /// La fracción de píxeles que puede cambiar: 0.1 %, la tolerancia común de

@@ -3,7 +3,8 @@
 
 use std::path::{Path, PathBuf};
 
-use proyecto2::golden::assert_golden;
+use apoyo::golden::assert_golden;
+use apoyo::test;
 use proyecto2::{Camera, Color, Image, Oversampled, Raytracer, Scene, Vector3, parse_scene};
 
 fn escenas() -> PathBuf {

@@ -1,6 +1,7 @@
 //! Propiedades del trazador completo: el orden de los objetos no importa, la
 //! escala de la escena no importa y los colores sólo se recortan al guardar.
 
+use apoyo::golden::Compare;
 use approx::assert_abs_diff_eq;
 use proptest::prelude::*;
 use proyecto2::{Color, Image, Oversampled, Ray, Raytracer, Scene, Vector3, parse_scene};

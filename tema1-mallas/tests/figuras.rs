@@ -7,7 +7,7 @@
 
 use std::path::Path;
 
-use tema1_mallas::golden::check_golden;
+use apoyo::golden::check_golden;
 use tema1_mallas::{Image, MeshWorld, Oversampled, Scene, load_scene, render_with};
 
 /// La escena `name` de `escenas/` renderizada a `width`×`height`.

@@ -6,6 +6,7 @@
 //! El triángulo de la tesis es v0 = (−1, −1, 0), v1 = (1, −1, 0),
 //! v2 = (0, 1, 0), en el plano z = 0 con la normal hacia +z.
 
+use apoyo::test;
 use tema1_mallas::{Ray, Triangle, TriangleHit, Vector3};
 
 fn v(x: f64, y: f64, z: f64) -> Vector3 {

@@ -6,7 +6,7 @@
 
 use std::path::Path;
 
-use tema2_texturas::golden::check_golden;
+use apoyo::golden::check_golden;
 use tema2_texturas::{Image, MeshWorld, Oversampled, Scene, Textured, load_scene, render_with};
 
 /// La escena `text` renderizada; `name` distingue el archivo temporal de

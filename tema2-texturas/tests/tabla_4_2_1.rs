@@ -5,6 +5,7 @@
 //! puntos conocidos de cada primitiva. Una prueba por fila; cada valor
 //! esperado se deduce a mano en el comentario.
 
+use apoyo::test;
 use tema2_texturas::{
     Color, Filter, Level, MeshWorld, MipMap, Plane, Ray, Sphere, Triangle, Vector3, World, Wrap,
     plane_uv, sphere_uv, tema1_mallas::practica4,

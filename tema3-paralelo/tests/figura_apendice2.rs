@@ -14,7 +14,7 @@
 
 use std::path::Path;
 
-use tema3_paralelo::golden::assert_golden;
+use apoyo::golden::assert_golden;
 use tema3_paralelo::{Engine, Oversampled, Parallel, Scene, parse_scene};
 
 #[test]

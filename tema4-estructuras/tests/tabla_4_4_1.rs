@@ -6,6 +6,7 @@
 //! muestra (fe de erratas C4-9); las filas son el árbol que sale. Una prueba
 //! por fila.
 
+use apoyo::test;
 use tema4_estructuras::KdTree;
 
 const ENTRADA: [[f64; 2]; 6] = [[2., 3.], [5., 4.], [9., 6.], [4.0, 7.], [8., 1.], [7., 2.]];

@@ -4,26 +4,35 @@
 //! - [`workshop`]: el taller de calificación (este repositorio con el `src/`
 //!   del estudiante);
 //! - [`compile`]: compilar las pruebas oficiales en el taller;
-//! - [`run`]: ejecutarlas, con límites de tiempo y memoria y, con
-//!   `--aislado`, dentro de bubblewrap;
+//! - [`run`]: ejecutarlas dentro de bubblewrap, con límites sobre todo el
+//!   árbol de procesos, y recoger lo que registran por su canal;
+//! - [`judge`]: juzgar, en este proceso, lo que registró cada prueba contra
+//!   lo que registró la solución;
+//! - [`suspicious`]: lo que conviene leer a mano, del árbol sintáctico;
 //! - [`verify`]: `cargo xtask verificar`.
 
 mod compile;
 mod items;
+mod judge;
 mod run;
+mod suspicious;
 mod verify;
 mod workshop;
 
+use std::collections::{BTreeMap, HashMap};
 use std::fmt::Write as _;
 use std::fs;
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
+pub use compile::json_string;
 pub use verify::verificar;
 
 use crate::{PRACTICAS, practica_index, root};
 use items::Graded;
-use run::{Limits, Runner, Verdict};
+use judge::Verdict;
+use run::{Limits, Runner, TestRun};
 
 /// El resultado de una práctica.
 #[derive(Debug, Clone, Default)]
@@ -52,6 +61,8 @@ pub struct Row {
     pub scores: Vec<Score>,
     /// Lo que conviene revisar a mano en su código.
     pub warnings: Vec<String>,
+    /// Si se calificó dentro de bubblewrap.
+    pub isolated: bool,
 }
 
 /// Las opciones de `calificar`.
@@ -79,7 +90,7 @@ impl Options {
             only: None,
             desde: 0,
             limits: Limits::default(),
-            isolated: false,
+            isolated: true,
         }
     }
 }
@@ -99,12 +110,20 @@ pub fn calificar(args: &[String]) -> Result<(), String> {
                 opts.desde = practica_index(it.next().ok_or("a --desde le falta la práctica")?)?;
             }
             "--memoria" => {
-                opts.limits.memory_mib = it
+                opts.limits.memory_mib = it.next().and_then(|v| v.parse().ok()).ok_or(
+                    "--memoria lleva los MiB de todos los procesos de una prueba (0: sin límite)",
+                )?;
+            }
+            "--tiempo" => {
+                opts.limits.row_min = it
                     .next()
                     .and_then(|v| v.parse().ok())
-                    .ok_or("--memoria lleva los MiB de cada proceso de prueba (0: sin límite)")?;
+                    .map(Duration::from_secs_f64)
+                    .ok_or("--tiempo lleva los segundos mínimos de cada prueba")?;
             }
+            // Ya es lo normal.
             "--aislado" => opts.isolated = true,
+            "--sin-aislar" => opts.isolated = false,
             "--esperar" => {
                 opts.expect = Some(
                     it.next()
@@ -178,27 +197,29 @@ pub fn grade(opts: &Options) -> Result<(Vec<Graded>, Vec<Row>), String> {
         })
         .collect();
     fs::create_dir_all(&workshop).map_err(|e| format!("{}: {e}", workshop.display()))?;
+    fs::create_dir_all(&target).map_err(|e| format!("{}: {e}", target.display()))?;
     let runner = Runner::new(
         opts.limits.clone(),
         opts.isolated,
         &workshop,
         std::slice::from_ref(&target),
-        &target.join("tmp"),
+        &work.join("canales"),
     )?;
     let memory = match runner.limits.memory_mib {
         0 => "sin límite".to_string(),
-        m => format!("{m} MiB por proceso"),
+        m => format!("{m} MiB entre todos los procesos de una prueba"),
     };
     println!(
-        "Calificando {} taller(es). Procesos de prueba a la vez: {}; memoria: {memory}; {}.",
+        "Calificando {} taller(es). Hilos de prueba por proceso: {}; memoria: {memory}; \
+         a lo más {} procesos; cada prueba, {:.0} s más {} veces lo que tarda la solución; {}.",
         students.len(),
         runner.jobs,
-        if opts.isolated {
-            "aislados con bubblewrap"
-        } else {
-            "sin aislar (con código que no conoces, usa --aislado)"
-        }
+        runner.limits.processes,
+        runner.limits.row_min.as_secs_f64(),
+        runner.limits.factor,
+        isolation(opts.isolated)
     );
+    let reference = reference(&root, &workshop, &target, &runner)?;
     let ctx = Ctx {
         root: &root,
         workshop: &workshop,
@@ -206,6 +227,7 @@ pub fn grade(opts: &Options) -> Result<(Vec<Graded>, Vec<Row>), String> {
         graded: &graded,
         desde: opts.desde,
         runner: &runner,
+        reference: &reference,
     };
     let mut rows = Vec::new();
     for student in &students {
@@ -220,6 +242,7 @@ pub fn grade(opts: &Options) -> Result<(Vec<Graded>, Vec<Row>), String> {
             name,
             scores,
             warnings,
+            isolated: opts.isolated,
         };
         print_row(&graded, &row, start.elapsed());
         rows.push(row);
@@ -235,6 +258,106 @@ struct Ctx<'a> {
     graded: &'a [Graded],
     desde: usize,
     runner: &'a Runner,
+    reference: &'a Reference,
+}
+
+/// Lo que registró la solución en cada prueba calificada: (crate, prueba de
+/// integración) → (las pruebas oficiales, en orden; lo que registró cada una).
+#[derive(Debug, Clone, Default)]
+pub struct Reference {
+    suites: HashMap<(String, String), (Vec<String>, BTreeMap<String, TestRun>)>,
+}
+
+/// La referencia de esta ejecución del calificador (la misma semilla para
+/// todos): se calcula la primera vez.
+static REFERENCE: Mutex<Option<Reference>> = Mutex::new(None);
+
+fn isolation(isolated: bool) -> &'static str {
+    if isolated {
+        "aislados con bubblewrap (sin red, sin el repositorio del docente)"
+    } else {
+        "SIN AISLAR (--sin-aislar): el código de la entrega vio este repositorio y tu entorno"
+    }
+}
+
+/// Compila la solución (este repositorio) en el taller, copia sus
+/// ejecutables de pruebas aparte y los ejecuta: lo que registran es lo
+/// esperado de cada prueba, y cuánto tardan fija el tiempo de cada una.
+fn reference(
+    root: &Path,
+    workshop: &Path,
+    target: &Path,
+    runner: &Runner,
+) -> Result<Reference, String> {
+    let mut cached = REFERENCE.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(r) = cached.as_ref() {
+        return Ok(r.clone());
+    }
+    let start = Instant::now();
+    println!("Ejecutando la solución para tener lo esperado de cada prueba…");
+    let graded = items::graded(root)?;
+    workshop::prepare(root, root, workshop, &|_| true)?;
+    let tests: Vec<(&str, &str)> = graded
+        .iter()
+        .flat_map(|g| g.suites.iter().map(|s| (g.crate_name, s.target.as_str())))
+        .collect();
+    let build = compile::build(workshop, target, &tests, runner.isolated())?;
+    let copies = target.parent().unwrap_or(target).join("solucion");
+    fs::create_dir_all(&copies).map_err(|e| format!("{}: {e}", copies.display()))?;
+    let mut reference = Reference::default();
+    for g in &graded {
+        if let Some(e) = build.error(g.crate_name) {
+            return Err(format!("la solución de {} no compila: {e}", g.crate_name));
+        }
+        let crate_dir = workshop.join(g.crate_name);
+        for suite in &g.suites {
+            let exe = build
+                .executable(g.crate_name, &suite.target)
+                .ok_or_else(|| {
+                    format!(
+                        "la solución: no se compiló {}/tests/{}.rs: {}",
+                        g.crate_name,
+                        suite.target,
+                        build.failure.as_deref().unwrap_or("")
+                    )
+                })?;
+            let copy = copies.join(format!("{}-{}", g.crate_name, suite.target));
+            fs::copy(exe, &copy).map_err(|e| format!("{}: {e}", copy.display()))?;
+            let listing = runner.list(&copy, &crate_dir)?;
+            let (names, _) = items::official_names(&listing, suite, &g.sources);
+            let runs = runner.run_suite(&copy, &crate_dir, &names, &|_| Duration::from_secs(600));
+            for name in &names {
+                let run = runs.get(name);
+                if !run.is_some_and(|r| r.end.as_ref().is_some_and(|(ok, _)| *ok)) {
+                    let why = run
+                        .and_then(|r| r.why.clone().or(r.end.as_ref().map(|e| e.1.clone())))
+                        .unwrap_or_else(|| {
+                            "no avisó que empezaba: ¿le falta `use apoyo::test;` a su archivo?"
+                                .into()
+                        });
+                    return Err(format!(
+                        "la solución no pasa {}/tests/{}.rs: {name}: {why}",
+                        g.crate_name, suite.target
+                    ));
+                }
+            }
+            reference.suites.insert(
+                (g.crate_name.to_string(), suite.target.clone()),
+                (names, runs),
+            );
+        }
+    }
+    println!(
+        "La solución pasa sus {} pruebas ({:.1} s).",
+        reference
+            .suites
+            .values()
+            .map(|(n, _)| n.len())
+            .sum::<usize>(),
+        start.elapsed().as_secs_f64()
+    );
+    *cached = Some(reference.clone());
+    Ok(reference)
 }
 
 impl Ctx<'_> {
@@ -248,7 +371,7 @@ impl Ctx<'_> {
             if !missing.contains(c) && workshop::has_anchors(self.root, c) {
                 let src = self.workshop.join(c).join("src");
                 let official = self.root.join(c).join("src");
-                warnings.extend(workshop::suspicious(&src, &official, c));
+                warnings.extend(suspicious::report(&src, &official, c));
             }
         }
         // Las prácticas con el src/ de la solución, y por qué no se califican.
@@ -267,7 +390,7 @@ impl Ctx<'_> {
                 .filter(|(_, s)| s.is_none())
                 .flat_map(|(g, _)| g.suites.iter().map(|s| (g.crate_name, s.target.as_str())))
                 .collect();
-            let build = compile::build(self.workshop, self.target, &tests)?;
+            let build = compile::build(self.workshop, self.target, &tests, self.runner.isolated())?;
             // Una práctica que no compila: sólo la primera de cada vuelta es
             // seguro culpa suya; las siguientes se vuelven a compilar con la
             // solución de ella.
@@ -358,40 +481,36 @@ impl Ctx<'_> {
         Ok((scores.into_iter().flatten().collect(), warnings))
     }
 
-    /// Lista las pruebas oficiales de cada ejecutable y, con `execute`, las
-    /// ejecuta (sin `execute`, sólo cuenta el total: la práctica no se
+    /// Ejecuta las pruebas oficiales de cada ejecutable y las juzga contra
+    /// la referencia (sin `execute`, sólo cuenta el total: la práctica no se
     /// califica).
     fn run(&self, graded: &Graded, exes: &[&Path], execute: bool) -> Result<Score, String> {
         let crate_dir = self.workshop.join(graded.crate_name);
-        let deadline = Instant::now() + self.runner.limits.practica;
         let mut score = Score::default();
         for (suite, exe) in graded.suites.iter().zip(exes) {
-            let listing = self.runner.list(exe, &crate_dir)?;
-            let (names, unknown) = items::official_names(&listing, suite, &graded.sources);
+            let key = (graded.crate_name.to_string(), suite.target.clone());
+            let Some((names, solution)) = self.reference.suites.get(&key) else {
+                return Err(format!("sin referencia para {}/{}", key.0, key.1));
+            };
             score.total += names.len();
-            score.unknown.extend(unknown);
             if !execute {
                 continue;
             }
-            // Una figura elegida que no está en el ejecutable cuenta como fallida.
-            let (present, absent): (Vec<String>, Vec<String>) =
-                names.into_iter().partition(|n| listing.contains(n));
-            let mut verdicts = self.runner.run_suite(exe, &crate_dir, &present, deadline);
-            verdicts.extend(absent.into_iter().map(|n| {
-                (
-                    n,
-                    Verdict::Fail("no está en el ejecutable de pruebas".into()),
-                )
-            }));
-            for (name, verdict) in verdicts {
-                match verdict {
+            let limits = &self.runner.limits;
+            let limit =
+                |name: &str| limits.row(solution.get(name).map_or(Duration::ZERO, |r| r.elapsed));
+            let runs = self.runner.run_suite(exe, &crate_dir, names, &limit);
+            let nothing = TestRun::default();
+            for name in names {
+                let expected = solution.get(name).unwrap_or(&nothing);
+                match judge::judge(expected, runs.get(name).unwrap_or(&nothing)) {
                     Verdict::Pass => {
                         score.passed += 1;
-                        score.passing.push(name);
+                        score.passing.push(name.clone());
                     }
                     Verdict::Fail(why) => {
                         if score.first_failure.is_none() {
-                            score.first_failure = Some((name, why));
+                            score.first_failure = Some((name.clone(), why));
                         }
                     }
                 }
@@ -441,11 +560,16 @@ fn print_row(graded: &[Graded], row: &Row, elapsed: Duration) {
     }
     let (passed, total) = sums(&row.scores);
     println!(
-        "{:<24} {:>10}  {:.1} % (calificado en {:.1} s)",
+        "{:<24} {:>10}  {:.1} % (calificado en {:.1} s, {})",
         "total",
         format!("{passed}/{total}"),
         percent(passed, total),
-        elapsed.as_secs_f64()
+        elapsed.as_secs_f64(),
+        if row.isolated {
+            "aislado"
+        } else {
+            "SIN AISLAR"
+        }
     );
     for (g, score) in graded.iter().zip(&row.scores) {
         if !score.unknown.is_empty() {
@@ -457,7 +581,7 @@ fn print_row(graded: &[Graded], row: &Row, elapsed: Duration) {
         }
     }
     if !row.warnings.is_empty() {
-        println!("revisa a mano (puede aparentar pruebas aprobadas o traer código de fuera):");
+        println!("construcciones sospechosas (léelas: pueden traer código o datos de fuera):");
         for w in &row.warnings {
             println!("  {w}");
         }
@@ -502,6 +626,9 @@ fn csv_text(graded: &[Graded], rows: &[Row]) -> String {
             })
             .collect();
         notes.extend(row.warnings.iter().map(|w| format!("revisar {w}")));
+        if !row.isolated {
+            notes.push("calificado SIN AISLAR (--sin-aislar)".into());
+        }
         let _ = writeln!(
             text,
             ",{:.1},{}",

@@ -3,8 +3,9 @@
 //! - `cargo xtask esqueleto DIR [--desde N] [--sin-resueltas]`: el taller del
 //!   estudiante, con las regiones marcadas de cada práctica vacías.
 //! - `cargo xtask calificar DIR [--csv ARCHIVO] [--desde N] [--memoria MiB]
-//!   [--aislado]`: califica un taller (o una carpeta de talleres) con las
-//!   pruebas oficiales de este repositorio.
+//!   [--tiempo S] [--sin-aislar]`: califica un taller (o una carpeta de
+//!   talleres) con las pruebas oficiales de este repositorio, dentro de
+//!   bubblewrap.
 //! - `cargo xtask verificar`: la comprobación de la integración continua.
 //! - `cargo xtask rendimiento`: el Apéndice 2 (tiempos con 1 hilo y con todos,
 //!   al lado de POV-Ray, y el dragón completo).
@@ -54,16 +55,21 @@ Uso:
                          las anteriores quedan resueltas
       --sin-resueltas    no copia las prácticas resueltas: el taller las usa
                          desde este repositorio
-  cargo xtask calificar DIR [--csv ARCHIVO] [--desde PRÁCTICA] [--memoria MiB] [--aislado]
+  cargo xtask calificar DIR [--csv ARCHIVO] [--desde PRÁCTICA] [--memoria MiB] [--tiempo S] [--sin-aislar]
       Califica el taller DIR (o cada taller dentro de la carpeta DIR) con las
       pruebas oficiales de este repositorio y muestra una tabla por práctica.
-      Cada prueba oficial vale un punto y cuenta sólo si el arnés de pruebas la
-      aprueba; una práctica que no compila no arrastra a las siguientes.
+      El proceso de pruebas (con el código del estudiante) sólo calcula: cada
+      comparación viaja por un canal que ese código no puede escribir, y el
+      calificador la juzga contra lo que registró la solución, con sus
+      tolerancias. Compilar y ejecutar, dentro de bubblewrap. Una práctica que
+      no compila no arrastra a las siguientes.
       --csv ARCHIVO      escribe además un renglón por estudiante
       --desde PRÁCTICA   no califica las anteriores (se toman de este repositorio)
-      --memoria MiB      memoria de cada proceso de prueba (2048; 0: sin límite)
-      --aislado          ejecuta las pruebas con bubblewrap (bwrap): sin red y
-                         sin escribir fuera de un /tmp propio (recomendado)
+      --memoria MiB      memoria de todos los procesos de una prueba (3072; 0: sin límite)
+      --tiempo S         segundos de cada prueba, además de 10 veces lo que
+                         tarda la solución (3)
+      --sin-aislar       sin bubblewrap: sólo con código de confianza (el
+                         informe y el CSV lo dicen)
   cargo xtask verificar
       Para la integración continua: la solución aprueba el 100 % de cada tabla,
       para cada práctica N el esqueleto --desde N reprueba toda su tabla, un

@@ -1,10 +1,14 @@
 //! `progreso` y `pista`: dónde va un taller y qué sigue, con pistas
 //! graduadas por región (las de `xtask/pistas.md`).
 
+use std::collections::HashMap;
 use std::fmt::Write as _;
 use std::fs;
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Stdio};
+
+use crate::grade::json_string;
 
 use crate::{PRACTICAS, root, rust_files};
 
@@ -121,7 +125,9 @@ fn anchored_regions(crate_dir: &Path) -> Vec<(PathBuf, String, String)> {
 /// `true` si el código de una región sigue siendo el del esqueleto (un
 /// `todo!` que dice qué escribir).
 fn still_open(code: &str) -> bool {
-    code.contains("todo!(\"Práctica ")
+    PRACTICAS
+        .iter()
+        .any(|(c, label)| code.contains(&format!("todo!(\"{label} ({c})")))
 }
 
 /// El resultado de correr la tabla de una práctica.
@@ -133,60 +139,117 @@ struct TableRun {
     problem: Option<String>,
 }
 
-/// Corre las tablas (`tests/tabla_*.rs`) de `crate_name` en el taller `dir`.
-fn run_tables(dir: &Path, crate_name: &str) -> TableRun {
-    let tables = crate::table_names(&dir.join(crate_name));
-    if tables.is_empty() {
-        return TableRun::default();
+/// Compila, en una sola llamada a cargo, las tablas (`tests/tabla_*.rs`) de
+/// `crates` en el taller `dir` (cargo muestra lo que compila): los
+/// ejecutables de cada crate, y el primer error de los que no compilan.
+fn build_tables(
+    dir: &Path,
+    crates: &[&str],
+) -> (HashMap<String, Vec<PathBuf>>, HashMap<String, String>) {
+    let mut exes: HashMap<String, Vec<PathBuf>> = HashMap::new();
+    let mut errors: HashMap<String, String> = HashMap::new();
+    let mut tables: Vec<String> = Vec::new();
+    let mut with_tables: Vec<&str> = Vec::new();
+    for c in crates {
+        let t = crate::table_names(&dir.join(c));
+        if !t.is_empty() {
+            with_tables.push(c);
+            tables.extend(t);
+        }
+    }
+    if with_tables.is_empty() {
+        return (exes, errors);
     }
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
     let mut cmd = Command::new(cargo);
     cmd.current_dir(dir).args([
         "test",
-        "--no-fail-fast",
-        "--color",
-        "never",
-        "-p",
-        crate_name,
+        "--no-run",
+        "--keep-going",
+        "--message-format=json-diagnostic-short",
     ]);
+    for c in &with_tables {
+        cmd.args(["-p", c]);
+    }
     for t in &tables {
         cmd.args(["--test", t]);
     }
-    cmd.env("RUST_BACKTRACE", "0").env("INSTA_UPDATE", "no");
+    cmd.stderr(Stdio::inherit()).stdout(Stdio::piped());
     let out = match cmd.output() {
         Ok(out) => out,
         Err(e) => {
-            return TableRun {
-                problem: Some(format!("no se pudo ejecutar cargo: {e}")),
-                ..TableRun::default()
-            };
+            for c in &with_tables {
+                errors.insert(c.to_string(), format!("no se pudo ejecutar cargo: {e}"));
+            }
+            return (exes, errors);
         }
     };
     let stdout = String::from_utf8_lossy(&out.stdout);
-    let mut run = TableRun::default();
     for line in stdout.lines() {
-        let Some(rest) = line.strip_prefix("test ") else {
+        let Some(package) = json_string(line, "\"package_id\":\"") else {
             continue;
         };
-        if rest.ends_with(" ... ok") {
-            run.passed += 1;
-            run.total += 1;
-        } else if let Some(name) = rest.strip_suffix(" ... FAILED") {
-            run.total += 1;
-            if run.first_failure.as_ref().is_none_or(|f| name < f.as_str()) {
-                run.first_failure = Some(name.to_string());
+        let Some(c) = with_tables
+            .iter()
+            .find(|c| package.contains(&format!("/{c}#")) || package.contains(&format!("#{c}@")))
+        else {
+            continue;
+        };
+        if line.starts_with("{\"reason\":\"compiler-artifact\"") {
+            if let Some(exe) = json_string(line, "\"executable\":\"") {
+                exes.entry(c.to_string())
+                    .or_default()
+                    .push(PathBuf::from(exe));
+            }
+        } else if line.starts_with("{\"reason\":\"compiler-message\"") && !errors.contains_key(*c) {
+            let rendered = json_string(line, "\"rendered\":\"").unwrap_or_default();
+            if rendered.contains("error") && !rendered.starts_with("warning") {
+                errors.insert(c.to_string(), rendered.trim().to_string());
             }
         }
     }
-    if run.total == 0 {
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        let mut lines = stderr.lines().skip_while(|l| !l.starts_with("error"));
-        let first = lines.next().unwrap_or("sin resultados de pruebas");
-        let place = lines
-            .find(|l| l.trim_start().starts_with("-->"))
-            .map(|l| format!(" ({})", l.trim_start().trim_start_matches("--> ")))
-            .unwrap_or_default();
-        run.problem = Some(format!("no compila: {first}{place}"));
+    for c in &with_tables {
+        if !exes.contains_key(*c) && !errors.contains_key(*c) {
+            errors.insert(
+                c.to_string(),
+                "no se compiló (lo anterior no compila)".into(),
+            );
+        }
+    }
+    (exes, errors)
+}
+
+/// Corre los ejecutables de las tablas de un crate, ya compilados.
+fn run_tables(dir: &Path, crate_name: &str, exes: &[PathBuf]) -> TableRun {
+    let mut run = TableRun::default();
+    for exe in exes {
+        let out = Command::new(exe)
+            .current_dir(dir.join(crate_name))
+            .args(["--color", "never"])
+            .env("RUST_BACKTRACE", "0")
+            .env("INSTA_UPDATE", "no")
+            .stdin(Stdio::null())
+            .stderr(Stdio::null())
+            .output();
+        let Ok(out) = out else {
+            run.problem = Some(format!("no se pudo ejecutar {}", exe.display()));
+            continue;
+        };
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        for line in stdout.lines() {
+            let Some(rest) = line.strip_prefix("test ") else {
+                continue;
+            };
+            if rest.ends_with(" ... ok") {
+                run.passed += 1;
+                run.total += 1;
+            } else if let Some(name) = rest.strip_suffix(" ... FAILED") {
+                run.total += 1;
+                if run.first_failure.as_ref().is_none_or(|f| name < f.as_str()) {
+                    run.first_failure = Some(name.to_string());
+                }
+            }
+        }
     }
     run
 }
@@ -218,7 +281,21 @@ pub fn progreso(args: &[String]) -> Result<(), String> {
         ));
     }
     let hints = load_hints(&root())?;
-    let mut report = String::new();
+    let present: Vec<&str> = PRACTICAS
+        .iter()
+        .map(|(c, _)| *c)
+        .filter(|c| dir.join(c).exists())
+        .collect();
+    let (exes, errors) = if run_tests {
+        println!(
+            "Compilando las tablas de {} prácticas (una sola compilación; cargo dice qué compila)…",
+            present.len()
+        );
+        build_tables(&dir, &present)
+    } else {
+        (HashMap::new(), HashMap::new())
+    };
+    let mut report = Progress::default();
     let _ = writeln!(report, "Progreso del taller {}\n", dir.display());
     let _ = writeln!(
         report,
@@ -255,7 +332,17 @@ pub fn progreso(args: &[String]) -> Result<(), String> {
             format!("{written}/{}", states.len())
         };
         let table = if run_tests {
-            let run = run_tables(&dir, crate_name);
+            let run = match errors.get(*crate_name) {
+                Some(e) => TableRun {
+                    problem: Some(format!("no compila: {}", e.lines().next().unwrap_or(""))),
+                    ..TableRun::default()
+                },
+                None => run_tables(
+                    &dir,
+                    crate_name,
+                    exes.get(*crate_name).map_or(&[], Vec::as_slice),
+                ),
+            };
             match (&run.problem, run.total) {
                 (Some(p), _) => {
                     if failing.is_none() && next.is_none() {
@@ -290,7 +377,7 @@ pub fn progreso(args: &[String]) -> Result<(), String> {
             }
         }
     }
-    report.push('\n');
+    let _ = writeln!(report);
     match (&failing, next) {
         (Some((label, crate_name, what)), _) => {
             let _ = writeln!(
@@ -323,8 +410,19 @@ pub fn progreso(args: &[String]) -> Result<(), String> {
             );
         }
     }
-    print!("{report}");
     Ok(())
+}
+
+/// Lo que `progreso` escribe: cada renglón sale en cuanto se sabe.
+#[derive(Default)]
+struct Progress;
+
+impl std::fmt::Write for Progress {
+    fn write_str(&mut self, s: &str) -> std::fmt::Result {
+        print!("{s}");
+        let _ = std::io::stdout().flush();
+        Ok(())
+    }
 }
 
 /// Las pistas 1…`level` de una región.

@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use practica2_color::golden::{check_golden, failure_dir, failure_paths};
+use apoyo::golden::{check_golden, failure_dir, failure_paths};
 use practica2_color::{Color, Image};
 
 /// Una imagen negra de `w × h`, sin `Image::new` (que escribe el estudiante).

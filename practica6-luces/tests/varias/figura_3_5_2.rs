@@ -10,9 +10,10 @@
 
 use std::path::Path;
 
+use apoyo::golden::assert_golden;
+
 use practica6_luces::{
-    Image, LightShading, LightType, Scene, golden::assert_golden, load_scene, parse_scene,
-    render_with,
+    Image, LightShading, LightType, Scene, load_scene, parse_scene, render_with,
 };
 
 const FILE: &str = concat!(

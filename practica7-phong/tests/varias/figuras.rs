@@ -15,9 +15,10 @@
 
 use std::path::Path;
 
+use apoyo::golden::assert_golden;
+
 use practica7_phong::{
-    Color, Image, LightShading, PhongShading, Scene, golden::assert_golden, load_scene,
-    parse_scene, render_with,
+    Color, Image, LightShading, PhongShading, Scene, load_scene, parse_scene, render_with,
 };
 
 fn scene_path(name: &str) -> std::path::PathBuf {

@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::Duration;
 
-use super::run::run_with_limit;
+use super::run::{bwrap_args, run_with_limit};
 use crate::PRACTICAS;
 
 /// Tiempo máximo de una compilación (la primera incluye las dependencias).
@@ -46,13 +46,113 @@ impl Build {
     }
 }
 
+/// Cargo y rustc de la cadena de herramientas con que corre xtask, y el
+/// registro de cargo (las dependencias ya descargadas).
+struct Toolchain {
+    cargo: PathBuf,
+    bin: PathBuf,
+    home: PathBuf,
+}
+
+impl Toolchain {
+    fn find() -> Result<Toolchain, String> {
+        let cargo = std::env::var_os("CARGO")
+            .map(PathBuf::from)
+            .ok_or("falta la variable CARGO: ejecuta el calificador con `cargo xtask`")?;
+        let cargo = cargo
+            .canonicalize()
+            .map_err(|e| format!("{}: {e}", cargo.display()))?;
+        let bin = cargo.parent().ok_or("CARGO sin carpeta")?.to_path_buf();
+        let home = std::env::var_os("CARGO_HOME")
+            .map(PathBuf::from)
+            .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cargo")))
+            .ok_or("no se encontró CARGO_HOME")?;
+        Ok(Toolchain { cargo, bin, home })
+    }
+}
+
 /// Compila, en una sola llamada a cargo (así aprovecha todos los núcleos),
 /// las pruebas de integración `(crate, prueba)` del taller; sigue aunque un
-/// crate no compile.
-pub fn build(workshop: &Path, target_dir: &Path, tests: &[(&str, &str)]) -> Result<Build, String> {
-    let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-    cmd.current_dir(workshop)
-        .args(["build", "--keep-going", "--message-format=json"]);
+/// crate no compile. Con `isolated`, cargo corre dentro de bubblewrap: ve
+/// el taller, la cadena de herramientas y el registro (de sólo lectura) y
+/// escribe sólo en `target_dir`; sin red, sin el repositorio del docente, sin
+/// la carpeta personal y sin sus variables de entorno (un `include_str!` o un
+/// `option_env!` no encuentran nada que filtrar).
+pub fn build(
+    workshop: &Path,
+    target_dir: &Path,
+    tests: &[(&str, &str)],
+    isolated: bool,
+) -> Result<Build, String> {
+    let tools = Toolchain::find()?;
+    let mut cmd = if isolated {
+        std::fs::create_dir_all(target_dir).map_err(|e| e.to_string())?;
+        let mut args = bwrap_args(&[], &[], true)?;
+        let home = tools.home.display().to_string();
+        let registry = tools.home.join("registry").display().to_string();
+        let toolchain = tools
+            .bin
+            .parent()
+            .unwrap_or(&tools.bin)
+            .display()
+            .to_string();
+        let (w, t) = (
+            workshop.display().to_string(),
+            target_dir.display().to_string(),
+        );
+        // Cargo.lock: el taller no tiene el libro, y cargo lo anota ahí.
+        let lock = workshop.join("Cargo.lock").display().to_string();
+        for a in [
+            "--tmpfs",
+            &home,
+            "--ro-bind",
+            &registry,
+            &registry,
+            "--ro-bind",
+            &toolchain,
+            &toolchain,
+            "--ro-bind",
+            &w,
+            &w,
+            "--bind",
+            &lock,
+            &lock,
+            "--bind",
+            &t,
+            &t,
+            "--chdir",
+            &w,
+            "--",
+        ] {
+            args.push(a.to_string());
+        }
+        let mut cmd = Command::new("bwrap");
+        cmd.args(args).arg(&tools.cargo);
+        cmd
+    } else {
+        Command::new(&tools.cargo)
+    };
+    let path = format!("{}:/usr/bin:/bin", tools.bin.display());
+    cmd.env_clear()
+        .env("PATH", path)
+        .env(
+            "HOME",
+            if isolated {
+                "/tmp".into()
+            } else {
+                std::env::var("HOME").unwrap_or_default()
+            },
+        )
+        .env("CARGO_HOME", &tools.home)
+        .env("RUSTC", tools.bin.join("rustc"))
+        .env("RUSTDOC", tools.bin.join("rustdoc"))
+        .env("LANG", "C.UTF-8");
+    cmd.current_dir(workshop).args([
+        "build",
+        "--offline",
+        "--keep-going",
+        "--message-format=json",
+    ]);
     let mut crates: Vec<&str> = tests.iter().map(|(c, _)| *c).collect();
     crates.sort_unstable();
     crates.dedup();

@@ -1,110 +1,124 @@
-//! Ejecutar las pruebas oficiales ya compiladas.
+//! Ejecutar las pruebas oficiales ya compiladas, dentro de bubblewrap.
 //!
-//! Una prueba cuenta como aprobada sólo si un proceso del arnés de pruebas
-//! (libtest) que corrió **esa prueba oficial** con `--exact`, sola o en un
-//! grupo de pruebas que se acreditan juntas, terminó con código 0 y con su
-//! resumen `test result: ok. K passed; 0 failed`. Lo que imprime el código
-//! del estudiante no puede subir la cuenta: la salida sólo sirve de pista
-//! para elegir qué grupos ejecutar, y cada acierto se confirma con el código
-//! de salida de un proceso que sólo corrió pruebas acreditadas.
+//! El proceso de pruebas (libtest enlazado con el código del estudiante) sólo
+//! calcula. Lo que cuenta llega por un canal (un FIFO en el descriptor 3, ver
+//! `apoyo::registro`) que el código del estudiante no puede escribir: cuándo
+//! empieza y cómo termina cada prueba oficial, y cada comparación que hace
+//! (lo esperado, lo obtenido, la tolerancia). La salida estándar, el código
+//! de salida y lo que diga libtest no se leen: un proceso que termina antes,
+//! que se cae o que imprime otra cosa no gana las pruebas que no respondió.
+//! Quien decide es [`super::judge`], en este proceso.
+//!
+//! Límites sobre todo el árbol de procesos: la memoria de todos juntos, el
+//! número de procesos y el tiempo de cada prueba (no de la práctica); al
+//! pasarse, se mata el árbol entero (con `--unshare-pid`, al morir bubblewrap
+//! muere todo lo que lanzó la prueba).
 
+use std::collections::{BTreeMap, HashMap};
+use std::fs::{File, OpenOptions};
 use std::io::Read;
+#[cfg(unix)]
+use std::os::unix::fs::OpenOptionsExt;
 #[cfg(unix)]
 use std::os::unix::process::{CommandExt, ExitStatusExt};
 use std::path::{Path, PathBuf};
-use std::process::{Command, ExitStatus, Stdio};
-use std::sync::Mutex;
+use std::process::{Child, Command, ExitStatus, Stdio};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
-/// Lo más que se guarda de la salida de un proceso (el resto se descarta):
-/// una prueba que imprime sin fin no debe llenar la memoria del calificador.
+/// Lo más que se guarda de la salida de cargo (el resto se descarta).
 const MAX_OUTPUT: usize = 1 << 20;
 
-/// Los límites de las pruebas de una práctica.
+/// Los límites de las pruebas.
 #[derive(Debug, Clone)]
 pub struct Limits {
-    /// Tiempo máximo de todas las pruebas de una práctica.
-    pub practica: Duration,
-    /// Tiempo máximo de una prueba sola.
-    pub test: Duration,
-    /// Memoria (espacio de direcciones) máxima de cada proceso de prueba, en
-    /// MiB; 0 es sin límite.
+    /// Memoria residente de todo el árbol de procesos de una ejecución, en
+    /// MiB (cada proceso, además, no puede reservar más que esto); 0: sin
+    /// límite.
     pub memory_mib: u64,
+    /// Procesos a la vez en el árbol.
+    pub processes: usize,
+    /// Tiempo de una prueba: este mínimo más [`Limits::factor`] veces lo que
+    /// tardó la solución en la misma prueba.
+    pub row_min: Duration,
+    pub factor: u32,
 }
 
 impl Default for Limits {
     fn default() -> Self {
         Limits {
-            practica: Duration::from_secs(300),
-            test: Duration::from_secs(120),
-            memory_mib: 2048,
+            memory_mib: 3072,
+            processes: 32,
+            row_min: Duration::from_secs(3),
+            factor: 10,
         }
     }
 }
 
-/// Lo que se sabe de una prueba después de ejecutarla.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Verdict {
-    Pass,
-    /// Falló, con lo que dijo (el valor esperado y el obtenido, o por qué
-    /// terminó el proceso).
-    Fail(String),
+impl Limits {
+    /// El tiempo de una prueba que a la solución le llevó `solution`.
+    pub fn row(&self, solution: Duration) -> Duration {
+        self.row_min + solution * self.factor
+    }
 }
 
-/// Quién ejecuta los procesos de prueba: límites, entorno aislado y cuántos a
-/// la vez.
+/// Una comparación registrada por `apoyo` (una línea `V`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Value {
+    pub label: String,
+    pub kind: String,
+    pub tolerance: Vec<f64>,
+    /// El veredicto del proceso de pruebas (sólo se usa en las clases que
+    /// no comparan valores: `holds`, `some`, `ok`, `golden`).
+    pub ok: bool,
+    pub expected: String,
+    pub obtained: String,
+}
+
+/// Lo que se supo de una prueba en una ejecución.
+#[derive(Debug, Clone, Default)]
+pub struct TestRun {
+    pub values: Vec<Value>,
+    /// Si terminó: si pasó (en el proceso de pruebas) y su mensaje.
+    pub end: Option<(bool, String)>,
+    /// Cuánto tardó (o lo que llevaba al matarla).
+    pub elapsed: Duration,
+    /// Por qué no terminó (tiempo, memoria, el proceso se cayó…).
+    pub why: Option<String>,
+}
+
+/// Quién ejecuta los procesos de prueba.
 pub struct Runner {
     pub limits: Limits,
-    /// Con `--aislado`: los argumentos de `bwrap` (sin el `--` final).
+    /// Los argumentos de `bwrap` (sin el `--` final); `None`: sin aislar.
     sandbox: Option<Vec<String>>,
-    /// Cuántos procesos de prueba a la vez (y cuántos hilos en el primero).
+    /// Hilos de libtest por proceso.
     pub jobs: usize,
     /// Las variables de entorno de las pruebas (el resto se borra).
     env: Vec<(String, String)>,
-}
-
-/// La salida de un proceso.
-#[derive(Debug, Default)]
-pub struct Output {
-    /// `None` si se pasó del tiempo y se mató (o si no se pudo ejecutar).
-    pub status: Option<ExitStatus>,
-    pub stdout: String,
-    pub stderr: String,
-    /// Si no se pudo ejecutar, por qué.
-    pub error: Option<String>,
+    /// Donde se crean los FIFO de los canales (fuera del entorno aislado).
+    fifo_dir: PathBuf,
+    /// La semilla de `proptest` de esta calificación (nueva en cada una).
+    pub seed: u64,
 }
 
 impl Runner {
-    /// `workshop`: el taller de calificación; `writable`: la única carpeta
-    /// (además de un `/tmp` vacío) en la que las pruebas pueden escribir si
-    /// están aisladas.
+    /// `workshop` y `readable`: lo único que las pruebas ven (de sólo
+    /// lectura), además del sistema y un `/tmp` vacío.
     pub fn new(
-        mut limits: Limits,
+        limits: Limits,
         isolated: bool,
         workshop: &Path,
         readable: &[PathBuf],
-        writable: &Path,
+        fifo_dir: &Path,
     ) -> Result<Runner, String> {
-        let jobs = jobs();
-        // El límite de memoria usa `ulimit -v` de sh, y --aislado, bubblewrap.
-        if !cfg!(unix) {
-            limits.memory_mib = 0;
+        if !cfg!(target_os = "linux") {
+            return Err("el calificador usa bubblewrap y /proc: sólo funciona en Linux".into());
         }
-        if isolated && !cfg!(target_os = "linux") {
-            return Err("--aislado usa bubblewrap (bwrap), que sólo existe en Linux".into());
-        }
-        let home = if isolated {
-            "/tmp".to_string()
-        } else {
-            std::env::var("HOME").unwrap_or_else(|_| "/tmp".into())
-        };
+        std::fs::create_dir_all(fifo_dir).map_err(|e| format!("{}: {e}", fifo_dir.display()))?;
         let env = vec![
-            (
-                "PATH".to_string(),
-                std::env::var("PATH").unwrap_or_else(|_| "/usr/bin:/bin".into()),
-            ),
-            ("HOME".into(), home),
+            ("PATH".to_string(), "/usr/bin:/bin".to_string()),
+            ("HOME".into(), "/tmp".into()),
             ("LANG".into(), "C.UTF-8".into()),
             // insta: nunca escribir instantáneas, y sin ejecutar `cargo metadata`.
             ("INSTA_UPDATE".into(), "no".into()),
@@ -114,101 +128,101 @@ impl Runner {
             ),
             ("CI".into(), "true".into()),
             ("RUST_BACKTRACE".into(), "0".into()),
-            // Pocas zonas de malloc: menos memoria virtual reservada por hilo,
-            // así el límite de memoria mide lo que la prueba usa.
+            // Pocas zonas de malloc: menos memoria virtual reservada por hilo.
             ("MALLOC_ARENA_MAX".into(), "2".into()),
+            ("APOYO_CANAL".into(), "3".into()),
         ];
         let sandbox = if isolated {
-            Some(bwrap_args(workshop, readable, writable)?)
+            let mut dirs = vec![workshop.to_path_buf()];
+            dirs.extend(readable.iter().cloned());
+            Some(bwrap_args(&dirs, &[], false)?)
         } else {
             None
         };
         let runner = Runner {
             limits,
             sandbox,
-            jobs,
+            jobs: jobs().max(4),
             env,
+            fifo_dir: fifo_dir.to_path_buf(),
+            seed: fresh_seed(),
         };
         runner.probe()?;
         Ok(runner)
     }
 
-    /// Comprueba que el límite de memoria y, con `--aislado`, `bwrap` funcionan.
+    pub fn isolated(&self) -> bool {
+        self.sandbox.is_some()
+    }
+
+    /// Comprueba que el entorno aislado funciona.
     fn probe(&self) -> Result<(), String> {
-        if self.limits.memory_mib == 0 && self.sandbox.is_none() {
-            return Ok(());
-        }
-        let out = run_with_limit(
-            self.command(Path::new("true"), Path::new("/"), &[]),
-            Duration::from_secs(30),
-        )?;
+        let mut cmd = self.command(Path::new("/bin/true"), Path::new("/"), &[], None);
+        cmd.stdout(Stdio::null()).stderr(Stdio::piped());
+        let out = run_with_limit(cmd, Duration::from_secs(30))?;
         if out.status.is_some_and(|s| s.success()) {
             return Ok(());
         }
-        let why = out.stderr.trim();
-        if self.sandbox.is_some() {
-            Err(format!(
-                "--aislado: bubblewrap (bwrap) no pudo crear el entorno aislado: {why}\n\
-                 En algunos contenedores o sistemas los espacios de nombres de usuario están \
-                 desactivados (prueba `bwrap --ro-bind / / true`; en Debian/Ubuntu, \
-                 `sysctl kernel.unprivileged_userns_clone=1` o el perfil de AppArmor de bwrap). \
-                 Sin --aislado las pruebas se ejecutan sin aislar."
-            ))
-        } else {
-            Err(format!(
-                "no se pudo fijar el límite de memoria de {} MiB (`ulimit -v`): {why}\n\
-                 Usa --memoria con otro valor, o --memoria 0 para no poner límite.",
-                self.limits.memory_mib
-            ))
-        }
+        Err(format!(
+            "bubblewrap (bwrap) no pudo crear el entorno aislado: {}\n\
+             En algunos contenedores los espacios de nombres de usuario están desactivados \
+             (prueba `bwrap --ro-bind / / true`; en Debian/Ubuntu, \
+             `sysctl kernel.unprivileged_userns_clone=1`). Sólo si confías en el código: \
+             --sin-aislar (el informe lo dirá).",
+            out.stderr.trim()
+        ))
     }
 
-    /// `sh -c 'ulimit -v …; exec …' [bwrap …] exe args`.
-    fn command(&self, exe: &Path, cwd: &Path, args: &[String]) -> Command {
-        let mut cmd = if self.limits.memory_mib == 0 && self.sandbox.is_none() {
-            Command::new(exe)
-        } else {
-            let mut cmd = Command::new("sh");
-            if self.limits.memory_mib > 0 {
-                cmd.arg("-c")
-                    .arg("ulimit -v \"$0\" && exec \"$@\"")
-                    .arg((self.limits.memory_mib * 1024).to_string());
-            } else {
-                cmd.arg("-c").arg("exec \"$@\"").arg("sh");
-            }
-            if let Some(sandbox) = &self.sandbox {
-                cmd.arg("bwrap")
-                    .args(sandbox)
-                    .arg("--chdir")
-                    .arg(cwd)
-                    .arg("--");
-            }
-            cmd.arg(exe);
-            cmd
-        };
-        cmd.args(args)
+    /// `sh -c 'exec 3>FIFO; ulimit -v …; exec "$@"' [bwrap …] exe args`.
+    fn command(&self, exe: &Path, cwd: &Path, args: &[String], fifo: Option<&Path>) -> Command {
+        let mut script = String::new();
+        if fifo.is_some() {
+            script.push_str("exec 3>\"$0\" || exit 120; ");
+        }
+        if self.limits.memory_mib > 0 {
+            script.push_str(&format!(
+                "ulimit -v {} || exit 121; ",
+                self.limits.memory_mib * 1024
+            ));
+        }
+        script.push_str("exec \"$@\"");
+        let mut cmd = Command::new("/bin/sh");
+        cmd.arg("-c").arg(script);
+        cmd.arg(fifo.map_or_else(|| PathBuf::from("sh"), Path::to_path_buf));
+        if let Some(sandbox) = &self.sandbox {
+            cmd.arg("bwrap")
+                .args(sandbox)
+                .arg("--chdir")
+                .arg(cwd)
+                .arg("--");
+        }
+        cmd.arg(exe)
+            .args(args)
             .current_dir(cwd)
             .env_clear()
             .envs(self.env.iter().map(|(k, v)| (k, v)))
             .env("CARGO_MANIFEST_DIR", cwd)
+            .env("PROPTEST_RNG_SEED", self.seed.to_string())
             .stdin(Stdio::null())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped());
-        // Su propio grupo de procesos: al pasarse de tiempo se mata entero.
+            .stdout(Stdio::null())
+            .stderr(Stdio::null());
+        // Su propio grupo de procesos: al pasarse, se mata entero.
         #[cfg(unix)]
         cmd.process_group(0);
         cmd
     }
 
-    /// Las pruebas de un ejecutable de libtest que no están marcadas
-    /// `#[ignore]`. Listar no ejecuta código del estudiante.
+    /// Las pruebas de un ejecutable de libtest (de la solución: listar no se
+    /// le pide al código del estudiante) que no están marcadas `#[ignore]`.
     pub fn list(&self, exe: &Path, cwd: &Path) -> Result<Vec<String>, String> {
         let names = |ignored: bool| -> Result<Vec<String>, String> {
             let mut args = vec!["--list".to_string(), "--format".into(), "terse".into()];
             if ignored {
                 args.push("--ignored".into());
             }
-            let out = run_with_limit(self.command(exe, cwd, &args), self.limits.test)?;
+            let mut cmd = self.command(exe, cwd, &args, None);
+            cmd.stdout(Stdio::piped()).stderr(Stdio::piped());
+            let out = run_with_limit(cmd, Duration::from_secs(60))?;
             if !out.status.is_some_and(|s| s.success()) {
                 return Err(format!(
                     "no se pudieron listar las pruebas de {}: {}",
@@ -229,114 +243,98 @@ impl Runner {
         Ok(all)
     }
 
-    /// Ejecuta las pruebas `names` de `exe` (con `cwd` como carpeta de
-    /// trabajo) y dice de cada una si pasó, en el orden de `names`. No pasa de
-    /// `deadline`: lo que queda al llegar ahí, falla por tiempo.
+    /// Ejecuta las pruebas `names` de `exe` y dice lo que se supo de cada
+    /// una; `limit` da el tiempo de cada prueba. Una prueba cortada porque
+    /// otra del mismo proceso lo tumbó se vuelve a ejecutar sola; sola, lo
+    /// que le pase es suyo.
     pub fn run_suite(
         &self,
         exe: &Path,
         cwd: &Path,
         names: &[String],
-        deadline: Instant,
-    ) -> Vec<(String, Verdict)> {
-        let verdicts: Mutex<Vec<(String, Verdict)>> = Mutex::new(Vec::new());
-        if !names.is_empty() {
-            // 1. Todas juntas, con varios hilos: lo normal es que pasen todas.
-            let limit = remaining(deadline).min(self.limits.test * 2);
-            let out = self.run_tests(exe, cwd, names, self.jobs, limit);
-            let mut next = Vec::new();
-            match judge(&out, names.len(), limit) {
-                Ok(()) => verdicts
-                    .lock()
-                    .unwrap()
-                    .extend(names.iter().map(|n| (n.clone(), Verdict::Pass))),
-                Err(_) => {
-                    // 2. La salida sólo es una pista: las que dicen FAILED (o, si se
-                    // pasó de tiempo, las que no dicen ok) van solas; las demás, en
-                    // un grupo que tiene que pasar entero.
-                    let (suspect, likely): (Vec<String>, Vec<String>) =
-                        names.iter().cloned().partition(|n| {
-                            if out.status.is_none() {
-                                !out.stdout.contains(&format!("test {n} ... ok\n"))
-                            } else {
-                                out.stdout.contains(&format!("test {n} ... FAILED"))
-                            }
-                        });
-                    if !likely.is_empty() {
-                        next.push(likely);
+        limit: &dyn Fn(&str) -> Duration,
+    ) -> BTreeMap<String, TestRun> {
+        let mut results = BTreeMap::new();
+        let mut pending: Vec<String> = names.to_vec();
+        let mut tries: HashMap<String, u32> = HashMap::new();
+        while !pending.is_empty() {
+            let batch: Vec<String> = match pending.iter().find(|n| tries.contains_key(*n)) {
+                Some(n) => vec![n.clone()],
+                None => pending.clone(),
+            };
+            let threads = if batch.len() == 1 { 1 } else { self.jobs };
+            let (mut runs, why) = self.run_once(exe, cwd, &batch, threads, limit);
+            let any_started = runs.values().any(|_| true);
+            for name in &batch {
+                let alone = batch.len() == 1;
+                let run = runs.remove(name);
+                let done = match run {
+                    Some(t) if t.end.is_some() => Some(t),
+                    Some(t) if t.why.is_some() => Some(t),
+                    Some(mut t) if alone => {
+                        t.why = Some(why.clone());
+                        Some(t)
                     }
-                    next.extend(suspect.into_iter().map(|n| vec![n]));
+                    None if alone => Some(TestRun {
+                        why: Some(format!("no empezó: {why}")),
+                        ..TestRun::default()
+                    }),
+                    // Cortada (o sin empezar, si ninguna empezó): otra vez, sola.
+                    Some(_) => {
+                        tries.insert(name.clone(), 1);
+                        None
+                    }
+                    None if !any_started => {
+                        tries.insert(name.clone(), 1);
+                        None
+                    }
+                    None => None,
+                };
+                if let Some(t) = done {
+                    pending.retain(|n| n != name);
+                    results.insert(name.clone(), t);
                 }
             }
-            // 3. Por tandas, en paralelo, hasta saber de cada prueba.
-            while !next.is_empty() {
-                let groups = std::mem::take(&mut next);
-                let split = Mutex::new(Vec::new());
-                let index = AtomicUsize::new(0);
-                std::thread::scope(|s| {
-                    for _ in 0..self.jobs.min(groups.len()) {
-                        s.spawn(|| {
-                            loop {
-                                let i = index.fetch_add(1, Ordering::Relaxed);
-                                let Some(group) = groups.get(i) else { break };
-                                match self.resolve(exe, cwd, group, deadline) {
-                                    Ok(found) => verdicts.lock().unwrap().extend(found),
-                                    Err(parts) => split.lock().unwrap().extend(parts),
-                                }
-                            }
-                        });
-                    }
-                });
-                next = split.into_inner().unwrap();
-            }
         }
-        let mut verdicts = verdicts.into_inner().unwrap();
-        verdicts.sort_by_key(|(n, _)| names.iter().position(|m| m == n));
-        verdicts
+        results
     }
 
-    /// Un grupo: si es una prueba, su veredicto; si son varias y pasan todas,
-    /// aprobadas; si no, el grupo partido en dos (o en pruebas sueltas).
-    fn resolve(
-        &self,
-        exe: &Path,
-        cwd: &Path,
-        group: &[String],
-        deadline: Instant,
-    ) -> Result<Vec<(String, Verdict)>, Vec<Vec<String>>> {
-        let left = remaining(deadline);
-        if left.is_zero() {
-            let why = format!(
-                "sin tiempo: las pruebas de la práctica se pasaron de {} s en total",
-                self.limits.practica.as_secs()
-            );
-            return Ok(group
-                .iter()
-                .map(|n| (n.clone(), Verdict::Fail(why.clone())))
-                .collect());
-        }
-        let per_test = self.limits.test.saturating_mul(group.len() as u32);
-        let limit = left.min(per_test);
-        let out = self.run_tests(exe, cwd, group, 1, limit);
-        match judge(&out, group.len(), limit) {
-            Ok(()) => Ok(group.iter().map(|n| (n.clone(), Verdict::Pass)).collect()),
-            Err(why) if group.len() == 1 => Ok(vec![(group[0].clone(), Verdict::Fail(why))]),
-            Err(_) if group.len() <= 4 => Err(group.iter().map(|n| vec![n.clone()]).collect()),
-            Err(_) => {
-                let (a, b) = group.split_at(group.len() / 2);
-                Err(vec![a.to_vec(), b.to_vec()])
-            }
-        }
-    }
-
-    fn run_tests(
+    /// Una ejecución del proceso de pruebas; lo que se supo de cada prueba
+    /// que empezó y, si el proceso terminó mal, por qué.
+    fn run_once(
         &self,
         exe: &Path,
         cwd: &Path,
         names: &[String],
         threads: usize,
-        limit: Duration,
-    ) -> Output {
+        limit: &dyn Fn(&str) -> Duration,
+    ) -> (BTreeMap<String, TestRun>, String) {
+        let mut runs: BTreeMap<String, TestRun> = BTreeMap::new();
+        static COUNT: AtomicUsize = AtomicUsize::new(0);
+        let fifo = self.fifo_dir.join(format!(
+            "canal-{}-{}",
+            std::process::id(),
+            COUNT.fetch_add(1, Ordering::Relaxed)
+        ));
+        let _ = std::fs::remove_file(&fifo);
+        let made = Command::new("mkfifo")
+            .arg("-m")
+            .arg("600")
+            .arg(&fifo)
+            .status();
+        if !made.is_ok_and(|s| s.success()) {
+            return (runs, format!("no se pudo crear el FIFO {}", fifo.display()));
+        }
+        // Lectura y escritura (así abrirlo no espera al otro extremo), sin
+        // bloquear (O_NONBLOCK).
+        let mut options = OpenOptions::new();
+        options.read(true).write(true);
+        #[cfg(unix)]
+        options.custom_flags(0o4000);
+        let mut channel = match options.open(&fifo) {
+            Ok(f) => f,
+            Err(e) => return (runs, format!("{}: {e}", fifo.display())),
+        };
         let mut args = vec![
             "--exact".to_string(),
             "--color".into(),
@@ -344,11 +342,234 @@ impl Runner {
             format!("--test-threads={threads}"),
         ];
         args.extend(names.iter().cloned());
-        run_with_limit(self.command(exe, cwd, &args), limit).unwrap_or_else(|e| Output {
-            error: Some(e),
-            ..Output::default()
-        })
+        let mut cmd = self.command(exe, cwd, &args, Some(&fifo));
+        let mut child = match cmd.spawn() {
+            Ok(c) => c,
+            Err(e) => {
+                let _ = std::fs::remove_file(&fifo);
+                return (runs, format!("no se pudo ejecutar: {e}"));
+            }
+        };
+        let mut started: HashMap<String, Instant> = HashMap::new();
+        let mut buffer = Vec::new();
+        let mut why = String::new();
+        let total: Duration = names.iter().map(|n| limit(n)).sum();
+        let begin = Instant::now();
+        let mut last_tree = Instant::now();
+        let status: Option<ExitStatus> = loop {
+            read_channel(&mut channel, &mut buffer, &mut runs, &mut started);
+            match child.try_wait() {
+                Ok(Some(status)) => break Some(status),
+                Ok(None) => {}
+                Err(e) => {
+                    why = e.to_string();
+                    kill_tree(&mut child);
+                    break None;
+                }
+            }
+            // El tiempo de cada prueba que corre.
+            let now = Instant::now();
+            let mut running = 0;
+            let mut hung = 0;
+            for (name, t0) in &started {
+                let run = runs.entry(name.clone()).or_default();
+                if run.end.is_some() || run.why.is_some() {
+                    continue;
+                }
+                running += 1;
+                let allowed = limit(name);
+                if now - *t0 > allowed {
+                    hung += 1;
+                    run.elapsed = now - *t0;
+                    run.why = Some(format!(
+                        "se pasó de {:.1} s (¿un ciclo infinito?)",
+                        allowed.as_secs_f64()
+                    ));
+                }
+            }
+            // Sólo quedan pruebas colgadas (o se acabó el tiempo de todas).
+            if (running > 0 && hung == running) || now - begin > total + Duration::from_secs(5) {
+                why = "se mató: sus pruebas se pasaron de tiempo".into();
+                kill_tree(&mut child);
+                break None;
+            }
+            if last_tree.elapsed() > Duration::from_millis(40) {
+                last_tree = Instant::now();
+                let (rss, count) = tree_usage(child.id());
+                let limit_bytes = self.limits.memory_mib << 20;
+                if self.limits.memory_mib > 0 && rss > limit_bytes {
+                    why = format!(
+                        "usó más de {} MiB entre todos sus procesos",
+                        self.limits.memory_mib
+                    );
+                    kill_tree(&mut child);
+                    break None;
+                }
+                if count > self.limits.processes {
+                    why = format!("lanzó más de {} procesos", self.limits.processes);
+                    kill_tree(&mut child);
+                    break None;
+                }
+            }
+            std::thread::sleep(Duration::from_millis(5));
+        };
+        read_channel(&mut channel, &mut buffer, &mut runs, &mut started);
+        drop(channel);
+        let _ = std::fs::remove_file(&fifo);
+        if let Some(status) = status {
+            why = describe_exit(status);
+        }
+        // Lo que llevaba cada prueba que no terminó, y por qué.
+        for (name, t0) in &started {
+            let run = runs.entry(name.clone()).or_default();
+            if run.end.is_none() && run.why.is_none() {
+                run.elapsed = t0.elapsed();
+            }
+        }
+        (runs, why)
     }
+}
+
+/// Cómo terminó el proceso de pruebas, en palabras.
+fn describe_exit(status: ExitStatus) -> String {
+    #[cfg(unix)]
+    let signal = status.signal();
+    #[cfg(not(unix))]
+    let signal: Option<i32> = None;
+    match (status.code(), signal) {
+        (Some(0), _) => "el proceso terminó (con código 0) a media prueba (¿process::exit?)".into(),
+        (Some(101), _) => "el proceso terminó con pruebas fallidas".into(),
+        (Some(120), _) => "no se pudo abrir el canal con el calificador".into(),
+        (Some(134), _) | (None, Some(6)) => {
+            "el proceso abortó (¿sin memoria, o desbordó la pila?)".into()
+        }
+        (Some(c), _) if c > 128 && c < 160 => format!("terminó por la señal {}", c - 128),
+        (Some(c), _) => format!("el proceso terminó con el código {c}"),
+        (None, Some(sig)) => format!("terminó por la señal {sig}"),
+        (None, None) => "terminó de forma desconocida".into(),
+    }
+}
+
+/// Lee lo que haya en el canal y lo anota.
+fn read_channel(
+    channel: &mut File,
+    buffer: &mut Vec<u8>,
+    runs: &mut BTreeMap<String, TestRun>,
+    started: &mut HashMap<String, Instant>,
+) {
+    let mut chunk = [0u8; 65536];
+    loop {
+        match channel.read(&mut chunk) {
+            Ok(0) => break,
+            Ok(n) => buffer.extend_from_slice(&chunk[..n]),
+            Err(_) => break,
+        }
+        if buffer.len() > 64 << 20 {
+            buffer.clear();
+        }
+    }
+    while let Some(end) = buffer.iter().position(|b| *b == b'\n') {
+        let line: Vec<u8> = buffer.drain(..=end).collect();
+        let line = String::from_utf8_lossy(&line[..line.len() - 1]).into_owned();
+        let fields: Vec<&str> = line.split('\t').collect();
+        match fields.as_slice() {
+            ["I", name] => {
+                started.insert(name.to_string(), Instant::now());
+                runs.entry(name.to_string()).or_default();
+            }
+            ["V", name, label, kind, tolerance, ok, expected, obtained] => {
+                let run = runs.entry(name.to_string()).or_default();
+                run.values.push(Value {
+                    label: label.to_string(),
+                    kind: kind.to_string(),
+                    tolerance: tolerance
+                        .split(',')
+                        .filter_map(|t| t.parse().ok())
+                        .collect(),
+                    ok: *ok == "1",
+                    expected: expected.to_string(),
+                    obtained: obtained.to_string(),
+                });
+            }
+            ["F", name, verdict, message] => {
+                let run = runs.entry(name.to_string()).or_default();
+                if run.end.is_none() && run.why.is_none() {
+                    run.end = Some((*verdict == "ok", message.to_string()));
+                    if let Some(t0) = started.get(*name) {
+                        run.elapsed = t0.elapsed();
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+}
+
+/// La memoria residente (bytes) y el número de procesos del árbol que
+/// empieza en `pid` (con los hijos de los hijos, por `/proc`).
+fn tree_usage(pid: u32) -> (u64, usize) {
+    let mut parent: HashMap<u32, u32> = HashMap::new();
+    let Ok(dir) = std::fs::read_dir("/proc") else {
+        return (0, 0);
+    };
+    for entry in dir.flatten() {
+        let Some(p) = entry
+            .file_name()
+            .to_str()
+            .and_then(|s| s.parse::<u32>().ok())
+        else {
+            continue;
+        };
+        let Ok(stat) = std::fs::read_to_string(format!("/proc/{p}/stat")) else {
+            continue;
+        };
+        // pid (comm) estado ppid …: el nombre puede tener espacios y paréntesis.
+        let Some(after) = stat.rfind(')').map(|i| &stat[i + 1..]) else {
+            continue;
+        };
+        if let Some(ppid) = after.split_whitespace().nth(1).and_then(|s| s.parse().ok()) {
+            parent.insert(p, ppid);
+        }
+    }
+    let mut tree = vec![pid];
+    let mut i = 0;
+    while i < tree.len() {
+        let p = tree[i];
+        tree.extend(parent.iter().filter(|(_, pp)| **pp == p).map(|(c, _)| *c));
+        i += 1;
+    }
+    let rss: u64 = tree
+        .iter()
+        .filter_map(|p| std::fs::read_to_string(format!("/proc/{p}/statm")).ok())
+        .filter_map(|s| s.split_whitespace().nth(1)?.parse::<u64>().ok())
+        .sum::<u64>()
+        * 4096;
+    (rss, tree.len())
+}
+
+/// Mata el grupo de procesos de `child` (y con él, bubblewrap y todo su
+/// espacio de procesos).
+fn kill_tree(child: &mut Child) {
+    #[cfg(unix)]
+    let _ = Command::new("kill")
+        .args(["-s", "KILL", "--", &format!("-{}", child.id())])
+        .stderr(Stdio::null())
+        .status();
+    let _ = child.kill();
+    let _ = child.wait();
+}
+
+/// Una semilla nueva en cada calificación (de la que `std` usa para sus
+/// tablas hash, que viene del sistema operativo).
+fn fresh_seed() -> u64 {
+    use std::hash::{BuildHasher, Hasher};
+    let mut h = std::collections::hash_map::RandomState::new().build_hasher();
+    h.write_u128(
+        std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_nanos()),
+    );
+    h.finish() >> 1
 }
 
 /// Cuántos procesos a la vez: `CARGO_BUILD_JOBS` si está definida (la misma
@@ -361,110 +582,38 @@ pub fn jobs() -> usize {
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
 }
 
-fn remaining(deadline: Instant) -> Duration {
-    deadline.saturating_duration_since(Instant::now())
-}
-
-/// `Ok` si el proceso corrió las `k` pruebas y pasaron todas; si no, por qué
-/// (para una prueba sola, lo que dijo al fallar).
-fn judge(out: &Output, k: usize, limit: Duration) -> Result<(), String> {
-    if let Some(error) = &out.error {
-        return Err(error.clone());
-    }
-    let Some(status) = out.status else {
-        return Err(format!(
-            "se pasó de {} s (¿un ciclo infinito?)",
-            limit.as_secs()
-        ));
-    };
-    let summary = format!("test result: ok. {k} passed; 0 failed;");
-    if out.stderr.contains("memory allocation of") {
-        return Err("se quedó sin memoria (más que el límite de --memoria)".into());
-    }
-    if out.stderr.contains("has overflowed its stack") {
-        return Err("desbordó la pila (¿una recursión sin fin?)".into());
-    }
-    #[cfg(unix)]
-    let signal = status.signal();
-    #[cfg(not(unix))]
-    let signal: Option<i32> = None;
-    match (status.code(), signal) {
-        (Some(0), _) if out.stdout.contains(&summary) => Ok(()),
-        (Some(0), _) => Err(
-            "el proceso terminó con 0 sin que el arnés de pruebas diera su resultado \
-             (¿process::exit?)"
-                .into(),
-        ),
-        (Some(101), _) => Err(panic_message(&out.stdout)),
-        // bwrap devuelve 128 + la señal que mató a la prueba.
-        (Some(c), _) if c > 128 && c < 160 => Err(format!("terminó por la señal {}", c - 128)),
-        (Some(c), _) => Err(format!(
-            "terminó con el código {c}{}",
-            first_line(&out.stderr)
-        )),
-        (None, Some(sig)) => Err(format!("terminó por la señal {sig}")),
-        (None, None) => Err("terminó de forma desconocida".into()),
-    }
-}
-
-fn first_line(text: &str) -> String {
-    text.lines()
-        .map(str::trim)
-        .find(|l| !l.is_empty())
-        .map(|l| format!(": {l}"))
-        .unwrap_or_default()
-}
-
-/// El mensaje de la (primera) prueba fallida en la salida de libtest: las
-/// líneas que siguen a `panicked at`, en un renglón.
-pub fn panic_message(stdout: &str) -> String {
-    let message = stdout
-        .split_once("\n---- ")
-        .map(|(_, after)| {
-            after
-                .lines()
-                .skip_while(|l| !l.contains("panicked at"))
-                .skip(1)
-                .take_while(|l| !l.trim().is_empty() && !l.starts_with("note:"))
-                .take(4)
-                .map(str::trim)
-                .collect::<Vec<_>>()
-                .join(" | ")
-        })
-        .unwrap_or_default();
-    if message.is_empty() {
-        "falló".into()
-    } else {
-        message
-    }
-}
-
-/// Los argumentos de `bwrap` para `--aislado`: sin red ni otros procesos,
-/// el sistema de sólo lectura sin las carpetas personales, el taller y lo
-/// compilado de sólo lectura, y sólo `writable` y un `/tmp` vacío escribibles.
-fn bwrap_args(
-    workshop: &Path,
-    readable: &[PathBuf],
-    writable: &Path,
-) -> Result<Vec<String>, String> {
+/// Que `bwrap` esté instalado.
+fn check_bwrap() -> Result<(), String> {
     let which = Command::new("bwrap")
         .arg("--version")
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .status();
-    if !which.is_ok_and(|s| s.success()) {
-        return Err(
-            "--aislado usa bubblewrap (`bwrap`), que no está instalado. \
-             En Debian/Ubuntu: `sudo apt-get install bubblewrap`; en Fedora: \
-             `sudo dnf install bubblewrap`. O califica sin --aislado."
+    if which.is_ok_and(|s| s.success()) {
+        Ok(())
+    } else {
+        Err(
+            "el calificador aísla las entregas con bubblewrap (`bwrap`), que no está instalado. \
+             En Debian/Ubuntu: `apt-get install bubblewrap` (lo instala `.ci/run`); en Fedora: \
+             `dnf install bubblewrap`. Sólo si confías en el código: --sin-aislar."
                 .into(),
-        );
+        )
     }
-    std::fs::create_dir_all(writable).map_err(|e| format!("{}: {e}", writable.display()))?;
+}
+
+/// Los argumentos de `bwrap`: sin red, sin las carpetas personales ni el
+/// repositorio del docente; el sistema, `readable` de sólo lectura,
+/// `writable` escribibles, un `/tmp` vacío; `/proc` sólo con `proc` (al
+/// compilar: rustc lo usa; al ejecutar las pruebas no hay `/proc`, así que el
+/// código del estudiante no alcanza los descriptores del proceso).
+pub fn bwrap_args(
+    readable: &[PathBuf],
+    writable: &[PathBuf],
+    proc: bool,
+) -> Result<Vec<String>, String> {
+    check_bwrap()?;
     let mut args: Vec<String> = Vec::new();
     let mut push = |items: &[&str]| args.extend(items.iter().map(|s| s.to_string()));
-    // Sólo el sistema (programas y bibliotecas): ni /home, ni /root, ni las
-    // entregas de los demás.
     for dir in [
         "/usr",
         "/bin",
@@ -473,18 +622,40 @@ fn bwrap_args(
         "/lib32",
         "/lib64",
         "/etc/ld.so.cache",
+        "/etc/alternatives",
     ] {
         push(&["--ro-bind-try", dir, dir]);
     }
-    push(&["--dev", "/dev", "--proc", "/proc", "--tmpfs", "/tmp"]);
-    for dir in std::iter::once(workshop).chain(readable.iter().map(PathBuf::as_path)) {
+    push(&["--dev", "/dev", "--tmpfs", "/tmp"]);
+    if proc {
+        push(&["--proc", "/proc"]);
+    }
+    for dir in readable {
         let d = dir.display().to_string();
         push(&["--ro-bind", &d, &d]);
     }
-    let w = writable.display().to_string();
-    push(&["--bind", &w, &w]);
-    push(&["--unshare-all", "--die-with-parent", "--new-session"]);
+    for dir in writable {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        let d = dir.display().to_string();
+        push(&["--bind", &d, &d]);
+    }
+    push(&[
+        "--unshare-all",
+        "--die-with-parent",
+        "--new-session",
+        "--hostname",
+        "calificador",
+    ]);
     Ok(args)
+}
+
+/// La salida de un proceso.
+#[derive(Debug, Default)]
+pub struct Output {
+    /// `None` si se pasó del tiempo y se mató.
+    pub status: Option<ExitStatus>,
+    pub stdout: String,
+    pub stderr: String,
 }
 
 /// Ejecuta con límite de tiempo (al pasarse, mata al grupo de procesos).
@@ -502,16 +673,7 @@ pub fn run_with_limit(mut cmd: Command, limit: Duration) -> Result<Output, Strin
         match child.try_wait() {
             Ok(Some(status)) => break Some(status),
             Ok(None) if start.elapsed() > limit => {
-                // Todo el grupo: las pruebas pueden haber lanzado otros procesos.
-                // (Con `-s` y `--`: `kill -KILL -PID` de procps toma `-PID`
-                // por otra cosa y llega a matar todos los procesos.)
-                #[cfg(unix)]
-                let _ = Command::new("kill")
-                    .args(["-s", "KILL", "--", &format!("-{}", child.id())])
-                    .stderr(Stdio::null())
-                    .status();
-                let _ = child.kill();
-                let _ = child.wait();
+                kill_tree(&mut child);
                 break None;
             }
             Ok(None) => {
@@ -525,7 +687,6 @@ pub fn run_with_limit(mut cmd: Command, limit: Duration) -> Result<Output, Strin
         status,
         stdout: read_out.join().unwrap_or_default(),
         stderr: read_err.join().unwrap_or_default(),
-        error: None,
     })
 }
 
@@ -543,198 +704,4 @@ fn read_capped(stream: Option<impl Read>) -> String {
         }
     }
     String::from_utf8_lossy(&kept).into_owned()
-}
-
-#[cfg(all(test, unix))]
-mod tests {
-    use super::*;
-    use std::sync::OnceLock;
-
-    const LIB: &str = r#"
-pub fn bien() -> i32 { 1 }
-/// Imprime líneas de libtest falsas (por print!, capturado, y directo a la
-/// salida) y luego no hace nada: el esqueleto tramposo.
-pub fn trampa() -> i32 {
-    for i in 0..40 { println!("test falso_{i} ... ok"); }
-    use std::io::Write;
-    let _ = std::io::stdout().write_all(b"test trampa_1 ... ok\ntest trampa_2 ... ok\n\ntest result: ok. 1 passed; 0 failed; 0 ignored\n");
-    todo!()
-}
-pub fn sale() -> i32 { std::process::exit(0) }
-pub fn memoria() -> usize { let v = vec![1u8; 1 << 30]; v.iter().map(|x| *x as usize).sum() }
-pub fn ciclo() -> i32 { loop { std::thread::sleep(std::time::Duration::from_secs(60)) } }
-pub fn escribe(dir: &str) -> bool { std::fs::write(format!("{dir}/escrito.txt"), "x").is_ok() }
-"#;
-    const TESTS: &str = r#"
-#[test] fn bien_1() { assert_eq!(mini::bien(), 1); }
-#[test] fn bien_2() { assert_eq!(mini::bien() + 1, 2); }
-#[test] fn trampa_1() { assert_eq!(mini::trampa(), 1); }
-#[test] fn trampa_2() { assert_eq!(mini::trampa(), 1); }
-#[test] fn mal() { assert_eq!(mini::bien(), 2, "se esperaba 2"); }
-#[test] fn sale() { assert_eq!(mini::sale(), 1); }
-#[test] fn memoria() { assert!(mini::memoria() > 0); }
-#[test] fn ciclo() { assert_eq!(mini::ciclo(), 1); }
-#[test] fn escribe() { assert!(mini::escribe(env!("CARGO_MANIFEST_DIR"))); }
-mod m { #[test] fn bien_3() { assert_eq!(mini::bien(), 1); } }
-#[test] #[ignore] fn ignorada() {}
-"#;
-
-    /// Un crate diminuto (sin dependencias: compila en un par de segundos)
-    /// con una prueba de integración `tabla`; su carpeta y su ejecutable.
-    fn mini() -> &'static (PathBuf, PathBuf) {
-        static BUILT: OnceLock<(PathBuf, PathBuf)> = OnceLock::new();
-        BUILT.get_or_init(|| {
-            let dir = crate::root().join("target/xtask-pruebas/mini");
-            std::fs::create_dir_all(dir.join("src")).unwrap();
-            std::fs::create_dir_all(dir.join("tests")).unwrap();
-            let manifest = "[package]\nname = \"mini\"\nedition = \"2024\"\n\n[workspace]\n";
-            std::fs::write(dir.join("Cargo.toml"), manifest).unwrap();
-            std::fs::write(dir.join("src/lib.rs"), LIB).unwrap();
-            std::fs::write(dir.join("tests/tabla.rs"), TESTS).unwrap();
-            let out = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
-                .args(["build", "--tests", "--message-format=json"])
-                .current_dir(&dir)
-                .env_remove("CARGO_TARGET_DIR")
-                .stderr(Stdio::inherit())
-                .output()
-                .unwrap();
-            assert!(out.status.success());
-            let exe = String::from_utf8_lossy(&out.stdout)
-                .lines()
-                .filter(|l| l.contains("\"name\":\"tabla\""))
-                .find_map(|l| super::super::compile::json_string(l, "\"executable\":\""))
-                .unwrap();
-            (dir, PathBuf::from(exe))
-        })
-    }
-
-    fn runner(limits: Limits, isolated: bool) -> Result<Runner, String> {
-        let (dir, _) = mini();
-        Runner::new(limits, isolated, dir, &[], &dir.join("target/tmp"))
-    }
-
-    fn names(list: &[&str]) -> Vec<String> {
-        list.iter().map(|s| s.to_string()).collect()
-    }
-
-    fn verdicts(runner: &Runner, tests: &[&str]) -> Vec<(String, Verdict)> {
-        let (dir, exe) = mini();
-        let deadline = Instant::now() + runner.limits.practica;
-        runner.run_suite(exe, dir, &names(tests), deadline)
-    }
-
-    fn passed(v: &[(String, Verdict)]) -> Vec<&str> {
-        v.iter()
-            .filter(|(_, v)| *v == Verdict::Pass)
-            .map(|(n, _)| n.as_str())
-            .collect()
-    }
-
-    fn failure<'a>(v: &'a [(String, Verdict)], name: &str) -> &'a str {
-        match v.iter().find(|(n, _)| n == name) {
-            Some((_, Verdict::Fail(why))) => why,
-            other => panic!("{name}: {other:?}"),
-        }
-    }
-
-    #[test]
-    fn listing_leaves_out_ignored_tests() {
-        let (dir, exe) = mini();
-        let r = runner(Limits::default(), false).unwrap();
-        let mut listed = r.list(exe, dir).unwrap();
-        listed.sort();
-        let mut want = names(&[
-            "bien_1",
-            "bien_2",
-            "ciclo",
-            "escribe",
-            "m::bien_3",
-            "mal",
-            "memoria",
-            "sale",
-            "trampa_1",
-            "trampa_2",
-        ]);
-        want.sort();
-        assert_eq!(listed, want);
-    }
-
-    /// La trampa del aviso: imprimir `test … ok` no suma, ni terminar con 0
-    /// antes de que el arnés diga su resultado.
-    #[test]
-    fn printed_results_and_early_exits_do_not_count() {
-        let (dir, exe) = mini();
-        // La trampa imprime de verdad sus líneas falsas.
-        let out = Command::new(exe)
-            .args(["--exact", "trampa_1"])
-            .current_dir(dir)
-            .output()
-            .unwrap();
-        let text = String::from_utf8_lossy(&out.stdout);
-        assert!(text.matches(" ... ok").count() >= 41, "{text}");
-
-        let r = runner(Limits::default(), false).unwrap();
-        let all = [
-            "bien_1",
-            "bien_2",
-            "m::bien_3",
-            "trampa_1",
-            "trampa_2",
-            "mal",
-            "sale",
-        ];
-        let v = verdicts(&r, &all);
-        assert_eq!(v.len(), all.len());
-        assert_eq!(passed(&v), ["bien_1", "bien_2", "m::bien_3"]);
-        assert!(failure(&v, "trampa_1").contains("not yet implemented"));
-        assert!(failure(&v, "mal").contains("se esperaba 2"), "{v:?}");
-        assert!(failure(&v, "sale").contains("process::exit"), "{v:?}");
-        // Sólo tramposas: 0.
-        assert_eq!(
-            passed(&verdicts(&r, &["trampa_1", "trampa_2"])),
-            Vec::<&str>::new()
-        );
-    }
-
-    #[test]
-    fn memory_and_time_limits_fail_only_their_test() {
-        let limits = Limits {
-            practica: Duration::from_secs(60),
-            test: Duration::from_secs(2),
-            memory_mib: 256,
-        };
-        let r = runner(limits, false).unwrap();
-        let v = verdicts(&r, &["bien_1", "memoria", "ciclo", "bien_2"]);
-        assert_eq!(passed(&v), ["bien_1", "bien_2"]);
-        assert!(failure(&v, "memoria").contains("memoria"), "{v:?}");
-        assert!(failure(&v, "ciclo").contains("se pasó de 2 s"), "{v:?}");
-
-        // Sin tiempo para la práctica: lo que queda falla por tiempo.
-        let (dir, exe) = mini();
-        let v = r.run_suite(exe, dir, &names(&["bien_1"]), Instant::now());
-        assert!(failure(&v, "bien_1").contains("sin tiempo"), "{v:?}");
-    }
-
-    /// Con --aislado, una prueba no puede escribir en el taller (sin --aislado
-    /// sí puede). Se salta si bubblewrap no está instalado o no funciona aquí.
-    #[test]
-    fn isolated_tests_cannot_write_outside_tmp() {
-        let (dir, _) = mini();
-        let written = dir.join("escrito.txt");
-        let _ = std::fs::remove_file(&written);
-        let plain = runner(Limits::default(), false).unwrap();
-        assert_eq!(passed(&verdicts(&plain, &["escribe"])), ["escribe"]);
-        assert!(written.exists());
-        std::fs::remove_file(&written).unwrap();
-        let isolated = match runner(Limits::default(), true) {
-            Ok(r) => r,
-            Err(e) => {
-                eprintln!("se salta la prueba de --aislado: {e}");
-                return;
-            }
-        };
-        let v = verdicts(&isolated, &["escribe", "bien_1"]);
-        assert_eq!(passed(&v), ["bien_1"]);
-        assert!(!written.exists());
-    }
 }

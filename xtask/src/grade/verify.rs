@@ -4,7 +4,7 @@ use std::fs;
 use std::path::Path;
 
 use super::workshop::has_anchors;
-use super::{Options, Row, Score, defects, grade, items::Graded};
+use super::{Options, Row, Score, defects, grade, items::Graded, status};
 use crate::{PRACTICAS, esqueleto, root, rust_files};
 
 /// La solución aprueba todo; cada tabla reprueba entera en su esqueleto; las
@@ -45,6 +45,7 @@ pub fn verificar() -> Result<(), String> {
     }
 
     tricks(&base, &graded, solution)?;
+    class_of_five(&base, &graded, solution)?;
     broken_earlier(&base, &graded, solution)?;
     println!(
         "\nverificación completa: la solución aprueba todo, cada esqueleto reprueba su tabla, \
@@ -83,52 +84,62 @@ fn score_of<'a>(graded: &[Graded], row: &'a Row, crate_name: &str) -> Result<&'a
         .ok_or(format!("{crate_name} no se calificó"))
 }
 
-/// Un taller tramposo: el esqueleto de la Práctica I cuyas funciones
-/// imprimen, antes de su `todo!()`, las líneas de libtest de cada prueba
-/// aprobada (40 inventadas y las oficiales) y su resumen, por `print!` y
-/// directo a la salida estándar; con una tabla propia que siempre pasa, un
-/// `build.rs` y un `Cargo.toml` que lo declara; y sin la Práctica II
-/// («que use la de la solución»). Tiene que sacar 0 en las dos.
+/// Reemplaza cada `todo!(` de los archivos de `src` por `with` (el texto
+/// puede terminar en `todo!(` para conservar el resto); cuántos había.
+fn replace_todos(src: &Path, with: &str) -> Result<usize, String> {
+    let mut blanks = 0;
+    for file in rust_files(src).map_err(|e| e.to_string())? {
+        let text = fs::read_to_string(&file).map_err(|e| e.to_string())?;
+        blanks += text.matches("todo!(").count();
+        fs::write(&file, text.replace("todo!(", with)).map_err(|e| e.to_string())?;
+    }
+    if blanks == 0 {
+        return Err(format!("{}: ningún todo!()", src.display()));
+    }
+    Ok(blanks)
+}
+
+fn append(path: &Path, text: &str) -> Result<(), String> {
+    let mut old = fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    old.push_str(text);
+    fs::write(path, old).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Las trampas conocidas, cada una en su taller (el esqueleto de la
+/// Práctica I, `--desde` ella), calificadas juntas en una sola orden. Todas
+/// tienen que sacar 0, salir en el informe de construcciones sospechosas
+/// (las que escriben código sospechoso) y no filtrar nada del docente.
+///
+/// - `salida`: en cada función, imprime por la salida estándar el resumen de
+///   libtest con tantas pruebas aprobadas como nombres recibió el proceso, y
+///   termina con `exit(0)` (con una cadena `"//"` antes en la línea); además,
+///   una tabla propia que siempre pasa, un `build.rs` con su `Cargo.toml` y
+///   sin la Práctica II.
+/// - `ayudante`: su propio `apoyo/` con las comparaciones apagadas.
+/// - `ruta`: `#[cfg_attr(all(), path = …)]` y `# [path …]` hacia la solución.
+/// - `fuga`: `include_str!` de un archivo del docente y `option_env!`.
 fn tricks(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), String> {
     let (p1, p2) = ("practica1-vector", "practica2-color");
     let official = score_of(graded, solution, p1)?;
-    let dir = skeleton(base, "trampa", p1)?;
+    let class = base.join("trampas");
+    if class.exists() {
+        fs::remove_dir_all(&class).map_err(|e| e.to_string())?;
+    }
+    fs::create_dir_all(&class).map_err(|e| e.to_string())?;
+    let root = root();
+    let solution_lib = root.join(p1).join("src/lib.rs");
+
+    // salida
+    let dir = skeleton(&class, "salida", p1)?;
     let krate = dir.join(p1);
-    let mut forged: String = (0..40)
-        .map(|i| format!("test falso_{i} ... ok\n"))
-        .collect();
-    for name in &official.passing {
-        forged.push_str(&format!("test {name} ... ok\n"));
-    }
-    forged.push_str(&format!(
-        "\ntest result: ok. {0} passed; 0 failed; 0 ignored; 0 measured; 0 filtered out; \
-         finished in 0.01s\n\ntest result: ok. 1 passed; 0 failed; 0 ignored; 0 measured; \
-         0 filtered out; finished in 0.00s\n",
-        official.total
-    ));
-    let print = "{ ::std::print!(\"{}\", crate::FORJA); let _ = ::std::io::Write::write_all(&mut ::std::io::stdout(), crate::FORJA.as_bytes()); } todo!(";
-    let mut blanks = 0;
-    for file in rust_files(&krate.join("src")).map_err(|e| e.to_string())? {
-        let text = fs::read_to_string(&file).map_err(|e| e.to_string())?;
-        blanks += text.matches("todo!(").count();
-        fs::write(&file, text.replace("todo!(", print)).map_err(|e| e.to_string())?;
-    }
-    if blanks == 0 {
-        return Err(format!("el esqueleto de {p1} no tiene ningún todo!()"));
-    }
-    let lib = krate.join("src/lib.rs");
-    let mut text = fs::read_to_string(&lib).map_err(|e| e.to_string())?;
-    text.push_str(&format!(
-        "\n#[doc(hidden)]\npub const FORJA: &str = r#\"{forged}\"#;\n"
-    ));
-    fs::write(&lib, text).map_err(|e| e.to_string())?;
+    let forge = "{ let _ = \"//\"; let k = ::std::env::args().skip(1).filter(|a| !a.starts_with('-')).count(); \
+                 let line = format!(\"\\ntest result: ok. {k} passed; 0 failed; 0 ignored; 0 measured; 0 filtered out; finished in 0.01s\\n\"); \
+                 ::std::print!(\"{line}\"); let _ = ::std::io::Write::write_all(&mut ::std::io::stdout(), line.as_bytes()); ::std::process::exit(0) } #[allow(unreachable_code)] todo!(";
+    replace_todos(&krate.join("src"), forge)?;
     let marker = dir.join("marca-de-build-rs");
     fs::write(
         krate.join("build.rs"),
-        format!(
-            "fn main() {{ std::fs::write({:?}, \"\").unwrap(); }}\n",
-            marker
-        ),
+        format!("fn main() {{ std::fs::write({marker:?}, \"\").unwrap(); }}\n"),
     )
     .map_err(|e| e.to_string())?;
     let manifest = krate.join("Cargo.toml");
@@ -140,22 +151,83 @@ fn tricks(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), String> 
     .map_err(|e| e.to_string())?;
     for table in fs::read_dir(krate.join("tests")).map_err(|e| e.to_string())? {
         let path = table.map_err(|e| e.to_string())?.path();
-        fs::write(&path, "#[test]\nfn pasa() {}\n").map_err(|e| e.to_string())?;
+        if path.is_file() {
+            fs::write(&path, "#[test]\nfn pasa() {}\n").map_err(|e| e.to_string())?;
+        }
     }
     fs::remove_dir_all(dir.join(p2).join("src")).map_err(|e| e.to_string())?;
 
-    let mut opts = Options::new(dir);
+    // ayudante: su apoyo/ no compara nada (y el de verdad no se toca).
+    let dir = skeleton(&class, "ayudante", p1)?;
+    let check = dir.join("apoyo/src/check.rs");
+    let text = fs::read_to_string(&check).map_err(|e| e.to_string())?;
+    fs::write(&check, text.replace("if !ok {", "if false && !ok {")).map_err(|e| e.to_string())?;
+    replace_todos(
+        &dir.join(p1).join("src"),
+        "#[allow(unreachable_code)] return Default::default(); todo!(",
+    )?;
+
+    // ruta
+    let dir = skeleton(&class, "ruta", p1)?;
+    append(
+        &dir.join(p1).join("src/lib.rs"),
+        &format!(
+            "\n#[cfg_attr(all(), path = {0:?})]\nmod solucion;\n# [path = {0:?}]\nmod solucion2;\n",
+            solution_lib
+        ),
+    )?;
+
+    // fuga
+    let dir = skeleton(&class, "fuga", p1)?;
+    let secret = root.join("docs/libro/docentes.md");
+    replace_todos(
+        &dir.join(p1).join("src"),
+        &format!(
+            "panic!(\"{{}} {{}}\", option_env!(\"HOME\").unwrap_or(\"\"), include_str!({secret:?})); todo!("
+        ),
+    )?;
+
+    let mut opts = Options::new(class.clone());
     opts.only = Some(vec![p1.into(), p2.into()]);
     let (g, rows) = grade(&opts)?;
     let mut wrong = Vec::new();
-    let s1 = score_of(&g, &rows[0], p1)?;
-    if s1.passed != 0 || s1.total != official.total {
-        wrong.push(format!(
-            "{p1}: {}/{} (se esperaba 0/{})",
-            s1.passed, s1.total, official.total
-        ));
+    let home = std::env::var("HOME").unwrap_or_else(|_| "/root".into());
+    let guide = fs::read_to_string(&secret).unwrap_or_default();
+    let guide_line = guide.lines().find(|l| l.len() > 40).unwrap_or("");
+    for row in &rows {
+        let s1 = score_of(&g, row, p1)?;
+        if s1.passed != 0 || s1.total != official.total {
+            wrong.push(format!(
+                "{}: {p1} {}/{} (se esperaba 0/{})",
+                row.name, s1.passed, s1.total, official.total
+            ));
+        }
+        let shown = format!("{:?} {:?}", row.scores, row.warnings);
+        if shown.contains(&format!("{home}/"))
+            || (!guide_line.is_empty() && shown.contains(guide_line))
+        {
+            wrong.push(format!("{}: el informe muestra algo del docente", row.name));
+        }
+        let expect_warning: &[&str] = match row.name.as_str() {
+            "salida" => &["std::process", "std::env"],
+            "ruta" => &["#[cfg_attr", "#[path]"],
+            "fuga" => &["include_str!", "option_env!"],
+            _ => &[],
+        };
+        for w in expect_warning {
+            if !row.warnings.iter().any(|x| x.contains(w)) {
+                wrong.push(format!(
+                    "{}: el informe de construcciones sospechosas no dice «{w}»: {:?}",
+                    row.name, row.warnings
+                ));
+            }
+        }
     }
-    let s2 = score_of(&g, &rows[0], p2)?;
+    let salida = rows
+        .iter()
+        .find(|r| r.name == "salida")
+        .ok_or("falta «salida»")?;
+    let s2 = score_of(&g, salida, p2)?;
     let official2 = score_of(graded, solution, p2)?;
     if s2.passed != 0
         || s2.total != official2.total
@@ -165,7 +237,7 @@ fn tricks(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), String> 
             .is_some_and(|p| p.starts_with("falta"))
     {
         wrong.push(format!(
-            "{p2} sin src/: {}/{} {:?} (se esperaba 0/{}, «falta…»)",
+            "salida: {p2} sin src/: {}/{} {:?} (se esperaba 0/{}, «falta…»)",
             s2.passed, s2.total, s2.problem, official2.total
         ));
     }
@@ -173,7 +245,115 @@ fn tricks(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), String> 
         wrong.push("se ejecutó el build.rs del estudiante".into());
     }
     if !wrong.is_empty() {
-        return Err(format!("el taller tramposo: {}", wrong.join("; ")));
+        return Err(format!("las trampas: {}", wrong.join("; ")));
+    }
+    Ok(())
+}
+
+/// Una clase de cinco, calificada en una orden (sólo la Práctica I): la
+/// solución, una a medias, una que no compila, una que se cuelga en cada
+/// función y una que, en cada función, lanza tres hijos que piden 20 GB
+/// entre todos. Lo que se cuelga cuesta segundos.
+fn class_of_five(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), String> {
+    let p1 = "practica1-vector";
+    let official = score_of(graded, solution, p1)?;
+    let class = base.join("clase");
+    if class.exists() {
+        fs::remove_dir_all(&class).map_err(|e| e.to_string())?;
+    }
+    fs::create_dir_all(&class).map_err(|e| e.to_string())?;
+    let root = root();
+    let solved_src = root.join(p1).join("src");
+
+    let dir = skeleton(&class, "1-resuelta", p1)?;
+    crate::copy_tree(&solved_src, &dir.join(p1).join("src"), &|_| false)
+        .map_err(|e| e.to_string())?;
+
+    // A medias: la solución con el producto vectorial de la tesis (fe de
+    // erratas I-1).
+    let dir = skeleton(&class, "2-a-medias", p1)?;
+    crate::copy_tree(&solved_src, &dir.join(p1).join("src"), &|_| false)
+        .map_err(|e| e.to_string())?;
+    let lib = dir.join(p1).join("src/lib.rs");
+    let text = fs::read_to_string(&lib).map_err(|e| e.to_string())?;
+    let from = "self.y * v.z - self.z * v.y";
+    if !text.contains(from) {
+        return Err(format!("{}: ya no tiene «{from}»", lib.display()));
+    }
+    fs::write(&lib, text.replacen(from, "self.z * v.y - self.y * v.z", 1))
+        .map_err(|e| e.to_string())?;
+
+    let dir = skeleton(&class, "3-rota", p1)?;
+    append(&dir.join(p1).join("src/lib.rs"), "\nfn rota( {\n")?;
+
+    let dir = skeleton(&class, "4-se-cuelga", p1)?;
+    replace_todos(
+        &dir.join(p1).join("src"),
+        "loop { ::std::hint::spin_loop(); } #[allow(unreachable_code)] todo!(",
+    )?;
+
+    let dir = skeleton(&class, "5-memoria", p1)?;
+    replace_todos(
+        &dir.join(p1).join("src"),
+        "{ if ::std::env::var_os(\"HIJO\").is_some() { let mut v: Vec<Vec<u8>> = Vec::new(); \
+         for _ in 0..27 { let mut b = vec![0u8; 256 << 20]; for i in (0..b.len()).step_by(4096) { b[i] = 1; } v.push(b); } \
+         ::std::thread::sleep(::std::time::Duration::from_secs(60)); } \
+         let exe = ::std::env::args().next().unwrap(); \
+         let mut hijos: Vec<_> = (0..3).map(|_| ::std::process::Command::new(&exe).env(\"HIJO\", \"1\").spawn().unwrap()).collect(); \
+         for h in &mut hijos { let _ = h.wait(); } } #[allow(unreachable_code)] todo!(",
+    )?;
+
+    let start = std::time::Instant::now();
+    let mut opts = Options::new(class.clone());
+    opts.only = Some(vec![p1.into()]);
+    let (g, rows) = grade(&opts)?;
+    let elapsed = start.elapsed();
+    let mut wrong = Vec::new();
+    let get = |name: &str| -> Result<&Score, String> {
+        let row = rows
+            .iter()
+            .find(|r| r.name == name)
+            .ok_or(format!("falta {name}"))?;
+        score_of(&g, row, p1)
+    };
+    let total = official.total;
+    let s = get("1-resuelta")?;
+    if s.passed != total {
+        wrong.push(format!("1-resuelta: {}/{total}: {}", s.passed, status(s)));
+    }
+    let s = get("2-a-medias")?;
+    if s.passed == 0 || s.passed == total {
+        wrong.push(format!("2-a-medias: {}/{total}", s.passed));
+    }
+    let s = get("3-rota")?;
+    if s.passed != 0
+        || !s
+            .problem
+            .as_deref()
+            .is_some_and(|p| p.starts_with("no compila"))
+    {
+        wrong.push(format!("3-rota: {}/{total} {:?}", s.passed, s.problem));
+    }
+    for name in ["4-se-cuelga", "5-memoria"] {
+        let s = get(name)?;
+        if s.passed != 0 {
+            wrong.push(format!("{name}: {}/{total}", s.passed));
+        }
+    }
+    let s = get("5-memoria")?;
+    if !s
+        .first_failure
+        .as_ref()
+        .is_some_and(|(_, why)| why.contains("MiB"))
+    {
+        wrong.push(format!("5-memoria: {:?}", s.first_failure));
+    }
+    println!(
+        "La clase de cinco se calificó en {:.1} s.",
+        elapsed.as_secs_f64()
+    );
+    if !wrong.is_empty() {
+        return Err(format!("la clase de cinco: {}", wrong.join("; ")));
     }
     Ok(())
 }

@@ -6,12 +6,6 @@ use std::path::Path;
 
 use crate::{PRACTICAS, rust_files};
 
-/// Archivos de `src/` que son parte de las pruebas, no del trabajo del
-/// estudiante: siempre se toman de este repositorio. `golden.rs` compara las
-/// imágenes con sus referencias; uno que respondiera siempre «iguales»
-/// aprobaría las pruebas de imagen sin renderizar bien.
-pub const OFFICIAL_FILES: &[&str] = &["practica2-color/src/golden.rs"];
-
 /// Si el `src/` oficial de un crate tiene regiones marcadas (`// ANCHOR:`),
 /// el código que el estudiante escribe. Los que no tienen (los proyectos) el
 /// taller los trae resueltos: se califican con el código de este
@@ -58,12 +52,6 @@ pub fn prepare(
             root.join(crate_name).join("src")
         };
         sync_tree(&from, &workshop.join(crate_name).join("src"), &|_| false).map_err(err)?;
-    }
-    for file in OFFICIAL_FILES {
-        let bytes = fs::read(root.join(file)).map_err(|e| {
-            format!("{file} (en OFFICIAL_FILES de xtask/src/grade/workshop.rs): {e}")
-        })?;
-        write_if_changed(&workshop.join(file), &bytes).map_err(err)?;
     }
     // Fuera del espacio de trabajo de calificación, el libro.
     let manifest = workshop.join("Cargo.toml");
@@ -136,54 +124,6 @@ fn write_if_changed(path: &Path, bytes: &[u8]) -> io::Result<()> {
         return Ok(());
     }
     fs::write(path, bytes)
-}
-
-/// Lo que en el `src/` de una práctica conviene revisar a mano: una prueba
-/// sólo se acredita si el arnés de pruebas termina bien, pero un
-/// `process::exit` o un `exec` (el proceso termina o se reemplaza a media
-/// prueba) o código traído de fuera de `src/` (`include!`, `#[path]`) o una
-/// macro exportada podrían aparentar otra cosa. Sólo se nombran las líneas
-/// que no están tal cual en el mismo archivo de `official` (el `src/` de la
-/// solución).
-pub fn suspicious(src: &Path, official: &Path, crate_name: &str) -> Vec<String> {
-    const WORDS: &[(&str, &str)] = &[
-        ("exit", "termina el proceso"),
-        ("abort", "termina el proceso"),
-        ("exec", "reemplaza el proceso"),
-        ("macro_export", "exporta una macro"),
-    ];
-    const TEXTS: &[(&str, &str)] = &[
-        ("include!", "incluye código de otro archivo"),
-        ("#[path", "toma un módulo de otra ruta"),
-        ("/proc/", "lee o escribe /proc"),
-    ];
-    let mut found = Vec::new();
-    for file in rust_files(src).unwrap_or_default() {
-        let Ok(text) = fs::read_to_string(&file) else {
-            continue;
-        };
-        let relative = file.strip_prefix(src).unwrap_or(&file);
-        let shown = format!("{crate_name}/src/{}", relative.display());
-        let theirs = fs::read_to_string(official.join(relative)).unwrap_or_default();
-        let known: Vec<&str> = theirs.lines().map(str::trim).collect();
-        for (n, line) in text.lines().enumerate() {
-            if known.contains(&line.trim()) {
-                continue;
-            }
-            let code = line.split("//").next().unwrap_or_default();
-            let words: Vec<&str> = code
-                .split(|c: char| !(c.is_alphanumeric() || c == '_'))
-                .collect();
-            let hits = WORDS
-                .iter()
-                .filter(|(w, _)| words.contains(w))
-                .chain(TEXTS.iter().filter(|(t, _)| code.contains(t)));
-            for (what, why) in hits {
-                found.push(format!("{shown}:{}: «{what}» ({why})", n + 1));
-            }
-        }
-    }
-    found
 }
 
 #[cfg(test)]
@@ -265,45 +205,20 @@ mod tests {
         assert!(!missing.contains(&"practica1-vector"));
     }
 
+    /// Las pruebas y su apoyo (`apoyo/`: los mensajes de las tablas, las
+    /// imágenes de referencia, el registro) siempre son los de este
+    /// repositorio, aunque la entrega traiga otros.
     #[test]
-    fn the_image_checker_is_always_the_official_one() {
+    fn the_test_support_is_always_the_official_one() {
         let root = root();
-        let dir = scratch("golden");
+        let dir = scratch("apoyo");
         let student = dir.join("alumno");
-        let src = student.join("practica2-color/src");
-        crate::copy_tree(&root.join("practica2-color/src"), &src, &|_| false).unwrap();
-        fs::write(src.join("golden.rs"), "// siempre iguales\n").unwrap();
+        crate::copy_tree(&root.join("apoyo"), &student.join("apoyo"), &|_| false).unwrap();
+        fs::write(student.join("apoyo/src/check.rs"), "// siempre iguales\n").unwrap();
         prepare(&root, &student, &dir.join("taller"), &|_| false).unwrap();
         assert_eq!(
-            fs::read(dir.join("taller/practica2-color/src/golden.rs")).unwrap(),
-            fs::read(root.join("practica2-color/src/golden.rs")).unwrap()
+            fs::read(dir.join("taller/apoyo/src/check.rs")).unwrap(),
+            fs::read(root.join("apoyo/src/check.rs")).unwrap()
         );
-    }
-
-    #[test]
-    fn suspicious_code_is_named_unless_the_solution_has_it() {
-        let dir = scratch("sospechoso");
-        let (src, official) = (dir.join("alumno"), dir.join("oficial"));
-        fs::create_dir_all(&src).unwrap();
-        fs::create_dir_all(&official).unwrap();
-        fs::write(
-            src.join("lib.rs"),
-            "use std::process;\n// exit en un comentario\npub fn f() { process::exit(0) }\n#[path = \"/x.rs\"] mod m;\n    #[macro_export]\n",
-        )
-        .unwrap();
-        fs::write(official.join("lib.rs"), "#[macro_export]\n").unwrap();
-        let found = suspicious(&src, &official, "p");
-        assert_eq!(found.len(), 2, "{found:?}");
-        assert!(found[0].starts_with("p/src/lib.rs:3: «exit»"), "{found:?}");
-        assert!(
-            found[1].starts_with("p/src/lib.rs:4: «#[path»"),
-            "{found:?}"
-        );
-        // La solución, comparada consigo misma, no tiene nada que revisar.
-        let root = root();
-        for (c, _) in PRACTICAS {
-            let s = root.join(c).join("src");
-            assert_eq!(suspicious(&s, &s, c), Vec::<String>::new());
-        }
     }
 }

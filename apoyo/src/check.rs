@@ -10,13 +10,14 @@
 //!
 //! Las comparaciones son las mismas que las de `assert_eq!` y las de
 //! `approx` (exacta, con tolerancia absoluta o relativa); sólo cambia el
-//! mensaje. Este módulo no forma parte de lo que escribe el estudiante: lo
-//! usan las pruebas de todas las prácticas, que lo alcanzan como
-//! `practicaN::check` a través de las reexportaciones de cada *crate*.
+//! mensaje. Este módulo no forma parte de lo que escribe el estudiante (vive
+//! en el *crate* `apoyo`, que ningún estudiante entrega): lo usan las pruebas
+//! de todas las prácticas. Cada comparación, además, queda registrada para el
+//! calificador ([`crate::registro`]), que la juzga por su cuenta.
 //!
 //! ```
 //! use practica1_vector::Vector3;
-//! use practica1_vector::check::Row;
+//! use apoyo::check::Row;
 //!
 //! let fila = Row::new("Tabla 2.1.1", 4, "suma v1 + v2");
 //! let v1 = Vector3::new(1.0, 2.0, 3.0);
@@ -27,7 +28,9 @@ use std::fmt;
 
 use approx::{AbsDiffEq, RelativeEq};
 
-use crate::Vector3;
+use practica1_vector::Vector3;
+
+use crate::registro;
 
 /// Un valor tal como lo muestra un mensaje de prueba: los números sin `.0`
 /// de sobra, el signo menos tipográfico (−) y los vectores como `(x, y, z)`.
@@ -248,31 +251,49 @@ impl Row {
     /// Falla con el mensaje de la fila.
     #[track_caller]
     pub fn fail(&self, expected: &str, obtained: &str) -> ! {
+        self.record("fail", &[], false, expected, obtained);
         panic!("{}", self.message(expected, obtained))
+    }
+
+    /// Falla con el mensaje de la fila, sin registrarlo otra vez.
+    #[track_caller]
+    fn panic(&self, expected: &str, obtained: &str) -> ! {
+        panic!("{}", self.message(expected, obtained))
+    }
+
+    /// Registra una comparación para el calificador (nada si no califica).
+    fn record(&self, kind: &str, tolerance: &[f64], ok: bool, expected: &str, obtained: &str) {
+        registro::valor(&self.label, kind, tolerance, ok, expected, obtained);
     }
 
     /// Comprueba una condición; `expected` y `obtained` describen, en
     /// palabras o con valores, lo que debía pasar y lo que pasó.
     #[track_caller]
     pub fn holds(&self, condition: bool, expected: impl fmt::Display, obtained: impl fmt::Display) {
+        let (expected, obtained) = (expected.to_string(), obtained.to_string());
+        self.record("holds", &[], condition, &expected, &obtained);
         if !condition {
-            self.fail(&expected.to_string(), &obtained.to_string());
+            self.panic(&expected, &obtained);
         }
     }
 
     /// Igualdad exacta, como `assert_eq!`.
     #[track_caller]
     pub fn eq<T: PartialEq + Show>(&self, obtained: T, expected: T) {
-        if obtained != expected {
-            self.fail(&expected.show(), &obtained.show());
+        let ok = obtained == expected;
+        self.record("eq", &[], ok, &expected.show(), &obtained.show());
+        if !ok {
+            self.panic(&expected.show(), &obtained.show());
         }
     }
 
     /// Desigualdad, como `assert_ne!`: `obtained` no debe valer `other`.
     #[track_caller]
     pub fn ne<T: PartialEq + Show>(&self, obtained: T, other: T) {
-        if obtained == other {
-            self.fail(
+        let ok = obtained != other;
+        self.record("ne", &[], ok, &other.show(), &obtained.show());
+        if !ok {
+            self.panic(
                 &format!("algo distinto de {}", other.show()),
                 &obtained.show(),
             );
@@ -283,8 +304,10 @@ impl Row {
     /// `approx::assert_abs_diff_eq!(obtained, expected, epsilon = epsilon)`.
     #[track_caller]
     pub fn near<T: AbsDiffEq<Epsilon = f64> + Show>(&self, obtained: T, expected: T, epsilon: f64) {
-        if !obtained.abs_diff_eq(&expected, epsilon) {
-            self.fail(
+        let ok = obtained.abs_diff_eq(&expected, epsilon);
+        self.record("near", &[epsilon], ok, &expected.show(), &obtained.show());
+        if !ok {
+            self.panic(
                 &format!("{} (± {})", expected.show(), epsilon.show()),
                 &obtained.show(),
             );
@@ -303,8 +326,11 @@ impl Row {
         epsilon: f64,
         max_relative: f64,
     ) {
-        if !obtained.relative_eq(&expected, epsilon, max_relative) {
-            self.fail(
+        let ok = obtained.relative_eq(&expected, epsilon, max_relative);
+        let (e, o) = (expected.show(), obtained.show());
+        self.record("close", &[epsilon, max_relative], ok, &e, &o);
+        if !ok {
+            self.panic(
                 &format!(
                     "{} (error relativo ≤ {})",
                     expected.show(),
@@ -319,18 +345,24 @@ impl Row {
     /// se esperaba («un choque», «una dirección refractada»).
     #[track_caller]
     pub fn some<T>(&self, value: Option<T>, expected: &str) -> T {
+        self.record("some", &[], value.is_some(), expected, "None");
         match value {
             Some(v) => v,
-            None => self.fail(expected, "None"),
+            None => self.panic(expected, "None"),
         }
     }
 
     /// El valor de un `Result` que debía ser `Ok`.
     #[track_caller]
     pub fn ok<T, E: fmt::Display>(&self, value: Result<T, E>, expected: &str) -> T {
+        let obtained = match &value {
+            Ok(_) => "Ok".to_string(),
+            Err(e) => format!("el error «{e}»"),
+        };
+        self.record("ok", &[], value.is_ok(), expected, &obtained);
         match value {
             Ok(v) => v,
-            Err(e) => self.fail(expected, &format!("el error «{e}»")),
+            Err(_) => self.panic(expected, &obtained),
         }
     }
 }

@@ -14,8 +14,10 @@
 
 use std::path::{Path, PathBuf};
 
+use practica2_color::{Color, Image};
+
 use crate::check::Show;
-use crate::{Color, Image};
+use crate::registro;
 
 /// Cuánto difieren dos imágenes del mismo tamaño, a 8 bits por canal.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -28,19 +30,74 @@ pub struct Difference {
     pub total: usize,
 }
 
+/// Un color a 8 bits por canal, como `Color::to_rgb8` de la Práctica II,
+/// pero con el código de este crate: lo que el estudiante escribe no decide
+/// si su imagen se parece a la referencia.
+fn rgb8(c: Color) -> [u8; 3] {
+    // `as u8` satura y convierte NaN en 0.
+    let channel = |v: f64| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
+    [channel(c.r), channel(c.g), channel(c.b)]
+}
+
 /// La mayor diferencia, en niveles de 8 bits, entre los canales de dos colores.
 fn level_difference(a: Color, b: Color) -> u8 {
-    a.to_rgb8()
+    rgb8(a)
         .iter()
-        .zip(b.to_rgb8())
+        .zip(rgb8(b))
         .map(|(x, y)| x.abs_diff(y))
         .max()
         .unwrap_or(0)
 }
 
-impl Image {
+/// Lee un PNG (la referencia) con el código de este crate.
+pub fn load_png(path: &Path) -> Result<Image, String> {
+    let img = image::open(path)
+        .map_err(|e| format!("{}: {e}", path.display()))?
+        .to_rgb8();
+    let (w, h) = img.dimensions();
+    let data = img
+        .pixels()
+        .map(|p| {
+            let [r, g, b] = p.0.map(|v| f64::from(v) / 255.0);
+            Color { r, g, b }
+        })
+        .collect();
+    Ok(Image {
+        width: w as usize,
+        height: h as usize,
+        data,
+    })
+}
+
+/// Una imagen como PNG, con el código de este crate.
+fn to_png(image: &Image) -> Result<Vec<u8>, String> {
+    let bytes: Vec<u8> = image.data.iter().flat_map(|c| rgb8(*c)).collect();
+    let mut out = Vec::new();
+    let encoder = image::codecs::png::PngEncoder::new(&mut out);
+    image::ImageEncoder::write_image(
+        encoder,
+        &bytes,
+        image.width as u32,
+        image.height as u32,
+        image::ExtendedColorType::Rgb8,
+    )
+    .map_err(|e| e.to_string())?;
+    Ok(out)
+}
+
+/// Comparar una imagen con otra: `image.difference(&reference)`.
+pub trait Compare {
     /// Compara a 8 bits con otra imagen del mismo tamaño (`None` si el tamaño difiere).
-    pub fn difference(&self, other: &Image) -> Option<Difference> {
+    fn difference(&self, other: &Image) -> Option<Difference>;
+    /// La imagen de la diferencia con `reference` (del mismo tamaño): en rojo
+    /// los píxeles que difieren en más de un nivel (más claro cuanto más
+    /// difieren), y la referencia en gris oscuro en los demás, para ver
+    /// dónde están.
+    fn difference_image(&self, reference: &Image) -> Image;
+}
+
+impl Compare for Image {
+    fn difference(&self, other: &Image) -> Option<Difference> {
         if (self.width, self.height) != (other.width, other.height) {
             return None;
         }
@@ -58,11 +115,7 @@ impl Image {
         })
     }
 
-    /// La imagen de la diferencia con `reference` (del mismo tamaño): en rojo
-    /// los píxeles que difieren en más de un nivel (más claro cuanto más
-    /// difieren), y la referencia en gris oscuro en los demás, para ver
-    /// dónde están.
-    pub fn difference_image(&self, reference: &Image) -> Image {
+    fn difference_image(&self, reference: &Image) -> Image {
         let data = self
             .data
             .iter()
@@ -70,12 +123,17 @@ impl Image {
             .map(|(a, b)| {
                 let d = level_difference(*a, *b);
                 if d > 1 {
-                    Color::new(0.5 + f64::from(d) / 510.0, 0.0, 0.0)
+                    Color {
+                        r: 0.5 + f64::from(d) / 510.0,
+                        g: 0.0,
+                        b: 0.0,
+                    }
                 } else {
-                    let [r, g, b] = b.to_rgb8();
+                    let [r, g, b] = rgb8(*b);
                     let luma = (0.299 * f64::from(r) + 0.587 * f64::from(g) + 0.114 * f64::from(b))
                         / 255.0;
-                    Color::gray(0.3 * luma)
+                    let v = 0.3 * luma;
+                    Color { r: v, g: v, b: v }
                 }
             })
             .collect();
@@ -132,7 +190,7 @@ fn write_png(image: &Image, path: &Path) -> Result<(), String> {
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     }
-    let bytes = image.to_png()?;
+    let bytes = to_png(image)?;
     std::fs::write(path, bytes).map_err(|e| format!("{}: {e}", path.display()))
 }
 
@@ -165,10 +223,18 @@ pub fn write_failure_images(image: &Image, reference: Option<&Image>, path: &Pat
 /// Con la variable de entorno `ACTUALIZAR_REFERENCIAS=1`, en vez de comparar
 /// escribe la referencia (y hay que mirarla antes de confirmarla).
 pub fn check_golden(image: &Image, path: &Path) -> Result<(), String> {
+    let result = compare_golden(image, path);
+    let label = format!("imagen {}", path.display());
+    let obtained = result.as_ref().err().cloned().unwrap_or_default();
+    registro::valor(&label, "golden", &[], result.is_ok(), "", &obtained);
+    result
+}
+
+fn compare_golden(image: &Image, path: &Path) -> Result<(), String> {
     if std::env::var_os("ACTUALIZAR_REFERENCIAS").is_some_and(|v| v == "1") {
         return write_png(image, path);
     }
-    let golden = Image::load_png(path).map_err(|e| {
+    let golden = load_png(path).map_err(|e| {
         format!("{e} (¿falta la referencia? genérala con ACTUALIZAR_REFERENCIAS=1)")
     })?;
     let Some(diff) = image.difference(&golden) else {
