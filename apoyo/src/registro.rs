@@ -165,15 +165,25 @@ pub fn prueba<R: Outcome>(name: &'static str, body: impl FnOnce() -> R) -> R {
     }
 }
 
-/// El gancho de pánicos de siempre, salvo para el mensaje en inglés con que
-/// `proptest` termina una ley que falla: [`prueba`] lo vuelve a lanzar en
-/// español.
+/// Un pánico en una línea, `archivo:línea: mensaje` (sin el «thread … panicked
+/// at» ni la nota sobre `RUST_BACKTRACE` de cada prueba: libtest ya dice cuál
+/// falló), salvo el mensaje en inglés con que `proptest` termina una ley que
+/// falla, que [`prueba`] vuelve a lanzar en español. Con `RUST_BACKTRACE`, el
+/// gancho de siempre.
 fn quiet_proptest_hook() {
     let previous = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
         let text = payload_text(info.payload());
-        if !text.starts_with("Test failed: ") {
+        if text.starts_with("Test failed: ") {
+            return;
+        }
+        if std::env::var_os("RUST_BACKTRACE").is_some_and(|v| v != "0") {
             previous(info);
+            return;
+        }
+        match info.location() {
+            Some(at) => eprintln!("{}:{}: {text}", at.file(), at.line()),
+            None => eprintln!("{text}"),
         }
     }));
 }

@@ -29,7 +29,7 @@ use std::time::{Duration, Instant};
 pub use compile::json_string;
 pub use verify::verificar;
 
-use crate::{PRACTICAS, practica_index, root};
+use crate::{practica_index, practicas, root};
 use items::Graded;
 use judge::Verdict;
 use run::{Limits, Runner, TestRun};
@@ -74,7 +74,7 @@ pub struct Options {
     pub expect: Option<u32>,
     /// Sólo estas prácticas (para la integración continua).
     pub only: Option<Vec<String>>,
-    /// Las prácticas anteriores a ésta (índice en [`PRACTICAS`]) se dan
+    /// Las prácticas anteriores a ésta (índice en [`practicas()`]) se dan
     /// resueltas: no se califican y se toman de este repositorio.
     pub desde: usize,
     pub limits: Limits,
@@ -181,7 +181,7 @@ pub fn grade(opts: &Options) -> Result<(Vec<Graded>, Vec<Row>), String> {
     let work = root.join("target/calificar");
     let workshop = work.join("taller");
     let target = work.join("target");
-    let index = |c: &str| PRACTICAS.iter().position(|(p, _)| *p == c);
+    let index = |c: &str| practicas().iter().position(|(p, _)| *p == c);
     if let Some(only) = &opts.only {
         if let Some(bad) = only.iter().find(|c| index(c).is_none()) {
             return Err(format!("--solo: «{bad}» no es una práctica"));
@@ -302,7 +302,8 @@ fn reference(
         .flat_map(|g| g.suites.iter().map(|s| (g.crate_name, s.target.as_str())))
         .collect();
     let build = compile::build(workshop, target, &tests, runner.isolated())?;
-    let copies = target.parent().unwrap_or(target).join("solucion");
+    // Dentro de la carpeta de compilación: el entorno aislado la ve.
+    let copies = target.join("solucion");
     fs::create_dir_all(&copies).map_err(|e| format!("{}: {e}", copies.display()))?;
     let mut reference = Reference::default();
     for g in &graded {
@@ -364,10 +365,10 @@ impl Ctx<'_> {
     /// Califica cada práctica por su cuenta: si una no compila (o falta), las
     /// siguientes se compilan con la solución de ésa, en otra vuelta.
     fn grade_student(&self, student: &Path) -> Result<(Vec<Score>, Vec<String>), String> {
-        let given = |c: &str| PRACTICAS[..self.desde].iter().any(|(p, _)| *p == c);
+        let given = |c: &str| practicas()[..self.desde].iter().any(|(p, _)| *p == c);
         let missing = workshop::prepare(self.root, student, self.workshop, &given)?;
         let mut warnings = Vec::new();
-        for (c, _) in &PRACTICAS[self.desde..] {
+        for (c, _) in &practicas()[self.desde..] {
             if !missing.contains(c) && workshop::has_anchors(self.root, c) {
                 let src = self.workshop.join(c).join("src");
                 let official = self.root.join(c).join("src");
@@ -395,7 +396,7 @@ impl Ctx<'_> {
             // seguro culpa suya; las siguientes se vuelven a compilar con la
             // solución de ella.
             let mut changed = false;
-            for (i, (crate_name, _)) in PRACTICAS.iter().enumerate() {
+            for (i, (crate_name, _)) in practicas().iter().enumerate() {
                 let replaced_now = replaced.iter().any(|(c, _)| c == crate_name);
                 if let Some(error) = build.error(crate_name) {
                     if changed {
@@ -408,7 +409,7 @@ impl Ctx<'_> {
                     } else {
                         // La solución no compila con lo anterior del estudiante (que
                         // cambió algo que ésta usa): la solución de todo lo anterior.
-                        let before: Vec<&str> = PRACTICAS[..i]
+                        let before: Vec<&str> = practicas()[..i]
                             .iter()
                             .map(|(c, _)| *c)
                             .filter(|c| !replaced.iter().any(|(r, _)| r == c))
@@ -458,7 +459,7 @@ impl Ctx<'_> {
                         // Cargo falló sin un error del compilador: la culpa es del
                         // crate que nombra su mensaje, si es del estudiante.
                         let failure = build.failure.as_deref().unwrap_or("(cargo no dijo nada)");
-                        let culprit = PRACTICAS[self.desde..]
+                        let culprit = practicas()[self.desde..]
                             .iter()
                             .map(|(c, _)| *c)
                             .filter(|c| !replaced.iter().any(|(r, _)| r == c))
@@ -521,7 +522,7 @@ impl Ctx<'_> {
 }
 
 fn index_of(crate_name: &str) -> usize {
-    PRACTICAS
+    practicas()
         .iter()
         .position(|(c, _)| *c == crate_name)
         .unwrap_or(usize::MAX)

@@ -28,23 +28,20 @@ use std::io;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-/// Las prácticas, en orden: (crate, nombre para las personas).
-pub const PRACTICAS: &[(&str, &str)] = &[
-    ("practica1-vector", "Práctica I"),
-    ("practica2-color", "Práctica II"),
-    ("practica3-primitivas", "Práctica III"),
-    ("practica4-escena", "Práctica IV"),
-    ("practica5-trazado", "Práctica V"),
-    ("proyecto1", "Proyecto I"),
-    ("practica6-luces", "Práctica VI"),
-    ("practica7-phong", "Práctica VII"),
-    ("practica8-reflexion", "Práctica VIII"),
-    ("practica9-oversampling", "Práctica IX"),
-    ("proyecto2", "Proyecto II"),
-    ("tema1-mallas", "Tema 4.1"),
-    ("tema2-texturas", "Tema 4.2"),
-    ("tema4-estructuras", "Tema 4.4"),
-];
+/// El curso de este repositorio (el manifiesto `xtask/curso.md`), leído una vez.
+pub fn course() -> &'static progress::Course {
+    static COURSE: std::sync::OnceLock<progress::Course> = std::sync::OnceLock::new();
+    COURSE.get_or_init(|| {
+        let path = root().join(progress::HINTS_FILE);
+        let text = fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        progress::parse_course(&text).unwrap_or_else(|e| panic!("{e}"))
+    })
+}
+
+/// Las prácticas, en orden: (crate, nombre para las personas), del manifiesto.
+pub fn practicas() -> &'static [(&'static str, &'static str)] {
+    &course().practicas
+}
 
 const USAGE: &str = "\
 Uso:
@@ -74,13 +71,17 @@ Uso:
       Para la integración continua: la solución aprueba el 100 % de cada tabla,
       para cada práctica N el esqueleto --desde N reprueba toda su tabla, un
       taller tramposo saca 0 y una práctica rota no arrastra a la siguiente.
-  cargo xtask progreso [DIR] [--sin-pruebas] [--pista]
+  cargo xtask progreso [DIR] [--sin-pruebas] [--pista] [--vigilar]
       Dice, para el taller DIR (por omisión, éste), qué prácticas pasan, cuántas
-      filas de cada tabla pasan y cuál es la siguiente región por escribir.
+      filas de cada tabla pasan y cuál es la siguiente región por escribir
+      (compila todas las tablas de una vez y escribe cada renglón al saberlo).
       --sin-pruebas      sólo mira qué regiones siguen con todo!() (rápido)
       --pista            muestra además la primera pista de esa región
+      --vigilar          corre la tabla de la práctica en curso y muestra sólo
+                         lo siguiente que arreglar; vuelve a correrla cada vez
+                         que cambia su src/ (Ctrl-C para salir)
   cargo xtask pista REGIÓN [NIVEL]
-      Las pistas de una región (las de xtask/pistas.md), de la más suave a la
+      Las pistas de una región (las de xtask/curso.md), de la más suave a la
       más directa: NIVEL 1 (por omisión) da la primera, 2 las dos primeras…
       REGIÓN es su nombre (dot, cross, …) o crate/región (practica2-color/operators).
   cargo xtask rendimiento [--repeticiones K] [--mallas CARPETA] [--sin-povray]
@@ -92,7 +93,7 @@ Uso:
   cargo xtask libro
       Prepara el libro antes de mdbook build: copia las imágenes de referencia a
       docs/libro/galeria/, escribe los capítulos de las prácticas y pone en cada
-      README las pistas de xtask/pistas.md.
+      README las pistas de xtask/curso.md.
   cargo xtask grafica [--tamano N] [--corridas R] [--referencia N]
       Mide cada método de muestreo y de recursión (un hilo, --release) y escribe
       docs/libro/grafica/: datos.csv, resumen.txt y las gráficas (grafica.svg,
@@ -151,15 +152,15 @@ pub fn root() -> PathBuf {
         .to_path_buf()
 }
 
-/// El índice en [`PRACTICAS`] de una práctica dada por número (1–9) o nombre.
+/// El índice en [`practicas()`] de una práctica dada por número (1–9) o nombre.
 fn practica_index(text: &str) -> Result<usize, String> {
-    if let Some(i) = PRACTICAS.iter().position(|(c, _)| *c == text) {
+    if let Some(i) = practicas().iter().position(|(c, _)| *c == text) {
         return Ok(i);
     }
     let n: usize = text.parse().map_err(|_| {
         format!("práctica desconocida «{text}»: usa un número del 1 al 9 o el nombre del crate")
     })?;
-    PRACTICAS
+    practicas()
         .iter()
         .position(|(c, _)| c.starts_with(&format!("practica{n}-")))
         .ok_or_else(|| format!("no hay Práctica {n}: van de la 1 a la 9"))
@@ -213,7 +214,7 @@ fn esqueleto(args: &[String]) -> Result<(), String> {
         return Err(format!("{} ya existe y no está vacía", dir.display()));
     }
     let root = root();
-    let solved: Vec<PathBuf> = PRACTICAS[..desde]
+    let solved: Vec<PathBuf> = practicas()[..desde]
         .iter()
         .map(|(c, _)| root.join(c))
         .collect();
@@ -223,7 +224,7 @@ fn esqueleto(args: &[String]) -> Result<(), String> {
     copy_tree(&root, &dir, &skip).map_err(|e| format!("no se pudo copiar: {e}"))?;
 
     let mut total = 0;
-    for (crate_name, label) in &PRACTICAS[desde..] {
+    for (crate_name, label) in &practicas()[desde..] {
         let src = dir.join(crate_name).join("src");
         let mut blanked = 0;
         for file in rust_files(&src).map_err(|e| e.to_string())? {
@@ -249,7 +250,7 @@ fn esqueleto(args: &[String]) -> Result<(), String> {
     let mut text = fs::read_to_string(&manifest).map_err(|e| e.to_string())?;
     text = text.replace("    \"grafica\",\n", "");
     if sin_resueltas {
-        for (crate_name, _) in &PRACTICAS[..desde] {
+        for (crate_name, _) in &practicas()[..desde] {
             text = text.replace(&format!("    \"{crate_name}\",\n"), "");
             let abs = root
                 .join(crate_name)
@@ -266,7 +267,7 @@ fn esqueleto(args: &[String]) -> Result<(), String> {
     println!(
         "Taller escrito en {}: {total} funciones por escribir, desde {}.",
         dir.display(),
-        PRACTICAS[desde].1
+        practicas()[desde].1
     );
     Ok(())
 }

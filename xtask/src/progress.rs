@@ -1,5 +1,7 @@
 //! `progreso` y `pista`: dónde va un taller y qué sigue, con pistas
-//! graduadas por región (las de `xtask/pistas.md`).
+//! graduadas por región; y la lectura del manifiesto del curso
+//! (`xtask/curso.md`), que también usan el esqueleto, el calificador y el
+//! libro.
 
 use std::collections::HashMap;
 use std::fmt::Write as _;
@@ -10,10 +12,70 @@ use std::process::{Command, Stdio};
 
 use crate::grade::json_string;
 
-use crate::{PRACTICAS, root, rust_files};
+use crate::{practicas, root, rust_files};
 
-/// El archivo de las pistas, relativo a la raíz del repositorio.
-pub const HINTS_FILE: &str = "xtask/pistas.md";
+/// El manifiesto del curso (las prácticas en orden, lo que se califica de
+/// cada una, sus regiones y sus pistas), relativo a la raíz del repositorio.
+pub const HINTS_FILE: &str = "xtask/curso.md";
+
+/// El curso, tal como lo dice el manifiesto.
+#[derive(Debug, Clone, Default)]
+pub struct Course {
+    /// Las prácticas, en orden: (crate, nombre para las personas).
+    pub practicas: Vec<(&'static str, &'static str)>,
+    /// Las figuras que se califican de un proyecto: (crate, prueba de
+    /// integración, pruebas).
+    pub figures: Vec<(&'static str, &'static str, Vec<&'static str>)>,
+    /// Las regiones, en el orden en que conviene escribirlas.
+    pub regions: Vec<Region>,
+}
+
+/// Lee el manifiesto: `# crate` con `nombre:` y, si tiene, `figuras:
+/// prueba: a, b`; luego sus regiones (ver [`parse_hints`]).
+pub fn parse_course(text: &str) -> Result<Course, String> {
+    let leak = |s: &str| -> &'static str { Box::leak(s.trim().to_string().into_boxed_str()) };
+    let mut course = Course::default();
+    let mut crate_name: Option<&'static str> = None;
+    let mut region_text = String::new();
+    for (n, line) in text.lines().enumerate() {
+        let at = || format!("{HINTS_FILE}:{}", n + 1);
+        if let Some(name) = line.strip_prefix("# ") {
+            crate_name = Some(leak(name));
+        } else if line.starts_with("## ") {
+            crate_name = None;
+        } else if let Some(c) = crate_name {
+            if let Some(label) = line.strip_prefix("nombre: ") {
+                course.practicas.push((c, leak(label)));
+                region_text.push('\n');
+                continue;
+            } else if let Some(rest) = line.strip_prefix("figuras: ") {
+                let (suite, names) = rest
+                    .split_once(':')
+                    .ok_or_else(|| format!("{}: «figuras: prueba: a, b»", at()))?;
+                let names = names
+                    .split(',')
+                    .map(leak)
+                    .filter(|n| !n.is_empty())
+                    .collect();
+                course.figures.push((c, leak(suite), names));
+                region_text.push('\n');
+                continue;
+            }
+        }
+        region_text.push_str(line);
+        region_text.push('\n');
+    }
+    course.regions = parse_hints(&region_text)?;
+    for r in &course.regions {
+        if !course.practicas.iter().any(|(c, _)| *c == r.crate_name) {
+            return Err(format!(
+                "{HINTS_FILE}: la región «{}» es de {}, que no tiene `nombre:`",
+                r.name, r.crate_name
+            ));
+        }
+    }
+    Ok(course)
+}
 
 /// Una región que escribe el estudiante, con sus pistas.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -32,7 +94,7 @@ pub struct Region {
     pub hints: Vec<String>,
 }
 
-/// Lee `pistas.md`: `# crate`, `## región`, las líneas `funciones:`,
+/// Lee las regiones del manifiesto: `# crate`, `## región`, las líneas `funciones:`,
 /// `archivo:` y `pruebas:`, y las pistas numeradas (`1. …`).
 pub fn parse_hints(text: &str) -> Result<Vec<Region>, String> {
     let mut regions: Vec<Region> = Vec::new();
@@ -96,7 +158,7 @@ pub fn parse_hints(text: &str) -> Result<Vec<Region>, String> {
 pub fn load_hints(root: &Path) -> Result<Vec<Region>, String> {
     let path = root.join(HINTS_FILE);
     let text = fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    parse_hints(&text)
+    Ok(parse_course(&text)?.regions)
 }
 
 /// Las regiones marcadas (`// ANCHOR: …`) de los `src/` de un crate, con su
@@ -125,7 +187,7 @@ fn anchored_regions(crate_dir: &Path) -> Vec<(PathBuf, String, String)> {
 /// `true` si el código de una región sigue siendo el del esqueleto (un
 /// `todo!` que dice qué escribir).
 fn still_open(code: &str) -> bool {
-    PRACTICAS
+    practicas()
         .iter()
         .any(|(c, label)| code.contains(&format!("todo!(\"{label} ({c})")))
 }
@@ -265,10 +327,12 @@ pub fn progreso(args: &[String]) -> Result<(), String> {
     let mut dir = None;
     let mut run_tests = true;
     let mut show_hint = false;
+    let mut watch = false;
     for a in args {
         match a.as_str() {
             "--sin-pruebas" => run_tests = false,
             "--pista" => show_hint = true,
+            "--vigilar" => watch = true,
             s if s.starts_with('-') => return Err(format!("opción desconocida «{s}»")),
             s => dir = Some(PathBuf::from(s)),
         }
@@ -281,7 +345,10 @@ pub fn progreso(args: &[String]) -> Result<(), String> {
         ));
     }
     let hints = load_hints(&root())?;
-    let present: Vec<&str> = PRACTICAS
+    if watch {
+        return vigilar(&dir, &hints);
+    }
+    let present: Vec<&str> = practicas()
         .iter()
         .map(|(c, _)| *c)
         .filter(|c| dir.join(c).exists())
@@ -304,7 +371,7 @@ pub fn progreso(args: &[String]) -> Result<(), String> {
     );
     let mut next: Option<(String, &Region)> = None;
     let mut failing: Option<(String, String, String)> = None;
-    for (crate_name, label) in PRACTICAS {
+    for (crate_name, label) in practicas() {
         let crate_dir = dir.join(crate_name);
         if !crate_dir.exists() {
             let _ = writeln!(
@@ -411,6 +478,118 @@ pub fn progreso(args: &[String]) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+/// La práctica en curso: la primera con una región por escribir o cuya
+/// tabla no pasa (`None`: todas pasan).
+fn current(dir: &Path, hints: &[Region]) -> Option<(&'static str, &'static str, Vec<PathBuf>)> {
+    for (crate_name, label) in practicas() {
+        let crate_dir = dir.join(crate_name);
+        if !crate_dir.exists() {
+            continue;
+        }
+        let open = anchored_regions(&crate_dir).iter().any(|(_, name, code)| {
+            still_open(code)
+                && hints
+                    .iter()
+                    .any(|r| r.crate_name == *crate_name && r.name == *name)
+        });
+        let (exes, errors) = build_tables(dir, &[crate_name]);
+        let failing = errors.contains_key(*crate_name)
+            || exes.get(*crate_name).is_some_and(|e| {
+                let run = run_tables(dir, crate_name, e);
+                run.first_failure.is_some() || run.problem.is_some()
+            });
+        if open || failing {
+            return Some((
+                crate_name,
+                label,
+                exes.get(*crate_name).cloned().unwrap_or_default(),
+            ));
+        }
+    }
+    None
+}
+
+/// La fecha más reciente de los archivos de `src/` de un crate.
+fn newest(src: &Path) -> Option<std::time::SystemTime> {
+    rust_files(src)
+        .unwrap_or_default()
+        .iter()
+        .filter_map(|f| fs::metadata(f).and_then(|m| m.modified()).ok())
+        .max()
+}
+
+/// `progreso --vigilar`: como el modo `watch` de rustlings. Corre la tabla de
+/// la práctica en curso, muestra sólo lo siguiente que arreglar (el primer
+/// error de compilación o la primera prueba que falla, con su mensaje) y
+/// vuelve a correrla cada vez que cambia su `src/`.
+fn vigilar(dir: &Path, hints: &[Region]) -> Result<(), String> {
+    loop {
+        println!("\n== Compilando y corriendo la práctica en curso…");
+        let Some((crate_name, label, exes)) = current(dir, hints) else {
+            println!("Todas las prácticas del taller pasan su tabla. ¡Listo!");
+            return Ok(());
+        };
+        println!("== {label} ({crate_name}); vigilando {crate_name}/src (Ctrl-C para salir)\n");
+        if exes.is_empty() {
+            let (_, errors) = build_tables(dir, &[crate_name]);
+            let error = errors.get(crate_name).cloned().unwrap_or_default();
+            println!(
+                "No compila:\n{}",
+                error.lines().take(12).collect::<Vec<_>>().join("\n")
+            );
+        } else {
+            println!("{}", first_failure_text(dir, crate_name, &exes));
+        }
+        if let Some(region) = hints.iter().find(|r| {
+            r.crate_name == crate_name
+                && anchored_regions(&dir.join(crate_name))
+                    .iter()
+                    .any(|(_, n, code)| *n == r.name && still_open(code))
+        }) {
+            println!(
+                "\nLa siguiente región por escribir: «{}» ({}), en {crate_name}/{}. Pistas: `cargo xtask pista {}`.",
+                region.name, region.functions, region.file, region.name
+            );
+        }
+        let src = dir.join(crate_name).join("src");
+        let before = newest(&src);
+        while newest(&src) == before {
+            std::thread::sleep(std::time::Duration::from_millis(500));
+        }
+    }
+}
+
+/// El mensaje de la primera prueba que falla (en orden de nombre), tal como
+/// lo imprime la prueba.
+fn first_failure_text(dir: &Path, crate_name: &str, exes: &[PathBuf]) -> String {
+    for exe in exes {
+        let Ok(out) = Command::new(exe)
+            .current_dir(dir.join(crate_name))
+            .args(["--color", "never", "--test-threads", "1"])
+            .env("RUST_BACKTRACE", "0")
+            .env("INSTA_UPDATE", "no")
+            .stdin(Stdio::null())
+            .stderr(Stdio::null())
+            .output()
+        else {
+            continue;
+        };
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        if let Some((_, rest)) = stdout.split_once("\n---- ") {
+            let name = rest.split(' ').next().unwrap_or("");
+            let message: Vec<&str> = rest
+                .lines()
+                .skip(1)
+                .filter(|l| !l.trim().is_empty() && !l.starts_with("note:"))
+                .take_while(|l| !l.starts_with("---- ") && !l.starts_with("failures:"))
+                .take(10)
+                .collect();
+            return format!("Falla la prueba {name}:\n{}", message.join("\n"));
+        }
+    }
+    "La tabla pasa.".into()
 }
 
 /// Lo que `progreso` escribe: cada renglón sale en cuanto se sabe.
@@ -568,7 +747,7 @@ pub fn update_readme(text: &str, regions: &[&Region]) -> Result<String, String> 
 pub fn write_readme_hints(root: &Path) -> Result<usize, String> {
     let hints = load_hints(root)?;
     let mut changed = 0;
-    for (crate_name, _) in PRACTICAS {
+    for (crate_name, _) in practicas() {
         let path = root.join(crate_name).join("README.md");
         let Ok(text) = fs::read_to_string(&path) else {
             continue;
@@ -614,7 +793,7 @@ mod tests {
             );
         }
         // Y ninguna región de las prácticas se queda sin pistas.
-        for (crate_name, _) in PRACTICAS {
+        for (crate_name, _) in practicas() {
             for (_, name, _) in anchored_regions(&root.join(crate_name)) {
                 assert!(
                     hints
@@ -630,7 +809,7 @@ mod tests {
     fn the_readmes_show_the_hints_of_pistas_md() {
         let root = root();
         let hints = load_hints(&root).unwrap();
-        for (crate_name, _) in PRACTICAS {
+        for (crate_name, _) in practicas() {
             let Ok(text) = fs::read_to_string(root.join(crate_name).join("README.md")) else {
                 continue;
             };

@@ -5,7 +5,7 @@ use std::process::{Command, Stdio};
 use std::time::Duration;
 
 use super::run::{bwrap_args, run_with_limit};
-use crate::PRACTICAS;
+use crate::practicas;
 
 /// Tiempo máximo de una compilación (la primera incluye las dependencias).
 const BUILD_TIME_LIMIT: Duration = Duration::from_secs(1800);
@@ -23,7 +23,7 @@ pub struct Artifact {
 #[derive(Debug, Default)]
 pub struct Build {
     pub artifacts: Vec<Artifact>,
-    /// El primer error de cada crate de [`PRACTICAS`] que no compiló, con su
+    /// El primer error de cada crate de [`practicas()`] que no compiló, con su
     /// lugar.
     pub errors: Vec<(String, String)>,
     /// Si cargo falló sin un error del compilador: lo último que dijo.
@@ -186,7 +186,7 @@ pub fn build(
         let Some(package) = json_string(line, "\"package_id\":\"") else {
             continue;
         };
-        let Some((crate_name, _)) = PRACTICAS.iter().find(|(c, _)| {
+        let Some((crate_name, _)) = practicas().iter().find(|(c, _)| {
             package.contains(&format!("/{c}#")) || package.contains(&format!("#{c}@"))
         }) else {
             continue;

@@ -4,27 +4,15 @@
 use std::fs;
 use std::path::Path;
 
-use crate::{PRACTICAS, rust_files};
+use crate::{practicas, rust_files};
 
-/// Las pruebas de imagen de los proyectos (que no tienen tabla): crate,
-/// prueba de integración y las pruebas que renderizan una figura de la tesis
-/// con el código del estudiante y la comparan con su imagen de referencia
-/// dentro de la tolerancia de las pruebas de imagen.
-pub const FIGURES: &[(&str, &str, &[&str])] = &[
-    (
-        "proyecto1",
-        "golden",
-        &[
-            "figura_2_6_3_vista_desde_arriba",
-            "figura_2_6_4_vista_en_diagonal",
-        ],
-    ),
-    (
-        "proyecto2",
-        "escenas",
-        &["figura_3_5_6_implementacion_final_de_referencia"],
-    ),
-];
+/// Las pruebas de imagen de los proyectos (que no tienen tabla), del
+/// manifiesto (`figuras:`): crate, prueba de integración y las pruebas que
+/// renderizan una figura de la tesis con el código del estudiante y la
+/// comparan con su imagen de referencia.
+fn figures() -> &'static [(&'static str, &'static str, Vec<&'static str>)] {
+    &crate::course().figures
+}
 
 /// Una prueba de integración que se califica.
 #[derive(Debug, Clone)]
@@ -46,20 +34,20 @@ pub struct Graded {
     pub sources: String,
 }
 
-/// Las prácticas de [`PRACTICAS`] que tienen algo que calificar, en orden.
+/// Las prácticas de [`practicas()`] que tienen algo que calificar, en orden.
 pub fn graded(root: &Path) -> Result<Vec<Graded>, String> {
     let mut out = Vec::new();
-    for (crate_name, label) in PRACTICAS {
+    for (crate_name, label) in practicas() {
         let dir = root.join(crate_name);
         let mut suites: Vec<Suite> = tables(&dir)
             .into_iter()
             .map(|target| Suite { target, only: None })
             .collect();
-        for (c, target, names) in FIGURES {
+        for (c, target, names) in figures() {
             if c == crate_name {
                 if !dir.join("tests").join(format!("{target}.rs")).exists() {
                     return Err(format!(
-                        "{c}/tests/{target}.rs no existe (lo nombra FIGURES en xtask/src/grade/items.rs)"
+                        "{c}/tests/{target}.rs no existe (lo nombra xtask/curso.md)"
                     ));
                 }
                 suites.push(Suite {
@@ -183,10 +171,10 @@ mod tests {
     fn the_chosen_figures_exist_in_the_official_sources() {
         let root = crate::root();
         let graded = graded(&root).unwrap();
-        for (c, target, names) in FIGURES {
+        for (c, target, names) in figures() {
             let text = fs::read_to_string(root.join(c).join("tests").join(format!("{target}.rs")))
                 .unwrap();
-            for n in *names {
+            for n in names {
                 assert!(declares(&text, "fn", n), "{c}/tests/{target}.rs: {n}");
             }
             assert!(graded.iter().any(|g| g.crate_name == *c));

@@ -355,7 +355,7 @@ extern "C" { fn abs(x: i32) -> i32; }
     #[test]
     fn the_solution_compared_with_itself_has_nothing_to_read() {
         let root = crate::root();
-        for (c, _) in crate::PRACTICAS {
+        for (c, _) in crate::practicas() {
             let s = root.join(c).join("src");
             assert_eq!(report(&s, &s, c), Vec::<String>::new());
         }

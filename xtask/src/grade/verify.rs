@@ -5,7 +5,7 @@ use std::path::Path;
 
 use super::workshop::has_anchors;
 use super::{Options, Row, Score, defects, grade, items::Graded, status};
-use crate::{PRACTICAS, esqueleto, root, rust_files};
+use crate::{esqueleto, practicas, root, rust_files};
 
 /// La solución aprueba todo; cada tabla reprueba entera en su esqueleto; las
 /// trampas conocidas no suben la calificación; una práctica que no compila
@@ -21,14 +21,14 @@ pub fn verificar() -> Result<(), String> {
     check_guide(&root, &graded, solution)?;
 
     let base = root.join("target/verificar");
-    for (i, (crate_name, _)) in PRACTICAS.iter().enumerate() {
+    for (i, (crate_name, _)) in practicas().iter().enumerate() {
         if !has_anchors(&root, crate_name) {
             continue;
         }
         // Con la práctica, los proyectos que la siguen (sin código por
         // escribir): sus figuras tampoco pueden pasar con ella vacía.
         let mut only = vec![crate_name.to_string()];
-        for (next, _) in &PRACTICAS[i + 1..] {
+        for (next, _) in &practicas()[i + 1..] {
             if has_anchors(&root, next) {
                 break;
             }

@@ -4,7 +4,7 @@ use std::fs;
 use std::io;
 use std::path::Path;
 
-use crate::{PRACTICAS, rust_files};
+use crate::{practicas, rust_files};
 
 /// Si el `src/` oficial de un crate tiene regiones marcadas (`// ANCHOR:`),
 /// el código que el estudiante escribe. Los que no tienen (los proyectos) el
@@ -34,14 +34,18 @@ pub fn prepare(
     given: &dyn Fn(&str) -> bool,
 ) -> Result<Vec<&'static str>, String> {
     let err = |e: io::Error| format!("no se pudo preparar la calificación: {e}");
-    let official_src = |p: &Path| PRACTICAS.iter().any(|(c, _)| p == root.join(c).join("src"));
+    let official_src = |p: &Path| {
+        practicas()
+            .iter()
+            .any(|(c, _)| p == root.join(c).join("src"))
+    };
     // El libro no se califica (y es grande): no se copia.
     sync_tree(root, workshop, &|p| {
         official_src(p) || p == root.join("docs")
     })
     .map_err(err)?;
     let mut missing = Vec::new();
-    for (crate_name, _) in PRACTICAS {
+    for (crate_name, _) in practicas() {
         let theirs = student.join(crate_name).join("src");
         let from = if given(crate_name) || !has_anchors(root, crate_name) {
             root.join(crate_name).join("src")
@@ -185,7 +189,7 @@ mod tests {
         assert!(ours.join("src/extra.rs").exists());
         // src/build.rs llega, pero sólo como un archivo más: ningún manifiesto
         // oficial declara `build`, y cargo sólo busca build.rs junto al manifiesto.
-        for (c, _) in PRACTICAS {
+        for (c, _) in practicas() {
             let m = fs::read_to_string(root.join(c).join("Cargo.toml")).unwrap();
             assert!(
                 !m.lines().any(|l| l.trim_start().starts_with("build")),
@@ -195,7 +199,7 @@ mod tests {
         }
         // Las demás prácticas con código por escribir faltan en esta entrega
         // (los proyectos siempre salen de este repositorio).
-        let written: Vec<&str> = PRACTICAS
+        let written: Vec<&str> = practicas()
             .iter()
             .map(|(c, _)| *c)
             .filter(|c| has_anchors(&root, c))
