@@ -265,8 +265,12 @@ struct Ctx<'a> {
 /// integración) → (las pruebas oficiales, en orden; lo que registró cada una).
 #[derive(Debug, Clone, Default)]
 pub struct Reference {
-    suites: HashMap<(String, String), (Vec<String>, BTreeMap<String, TestRun>)>,
+    suites: HashMap<(String, String), SuiteReference>,
 }
+
+/// Las pruebas oficiales de una prueba de integración, en orden, y lo que
+/// registró la solución en cada una.
+type SuiteReference = (Vec<String>, BTreeMap<String, TestRun>);
 
 /// La referencia de esta ejecución del calificador (la misma semilla para
 /// todos): se calcula la primera vez.

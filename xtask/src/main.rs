@@ -67,10 +67,13 @@ Uso:
                          tarda la solución (3)
       --sin-aislar       sin bubblewrap: sólo con código de confianza (el
                          informe y el CSV lo dicen)
-  cargo xtask verificar
+  cargo xtask verificar [--trampas]
       Para la integración continua: la solución aprueba el 100 % de cada tabla,
-      para cada práctica N el esqueleto --desde N reprueba toda su tabla, un
-      taller tramposo saca 0 y una práctica rota no arrastra a la siguiente.
+      para cada práctica N el esqueleto --desde N reprueba toda su tabla, cada
+      trampa conocida saca 0 (y sale en el informe), una clase de cinco
+      (resuelta, a medias, rota, colgada, 20 GB) se califica en una orden y
+      una práctica rota no arrastra a la siguiente.
+      --trampas          sólo la solución de I y II, las trampas y la clase
   cargo xtask progreso [DIR] [--sin-pruebas] [--pista] [--vigilar]
       Dice, para el taller DIR (por omisión, éste), qué prácticas pasan, cuántas
       filas de cada tabla pasan y cuál es la siguiente región por escribir
@@ -110,7 +113,7 @@ fn main() -> ExitCode {
         Some("progreso") => progress::progreso(&args[1..]),
         Some("pista") => progress::pista(&args[1..]),
         Some("libro") => libro(),
-        Some("verificar") => grade::verificar(),
+        Some("verificar") => grade::verificar(&args[1..]),
         Some("grafica") => grafica(&args[1..]),
         Some("rendimiento") => bench::rendimiento(&args[1..]),
         Some("-h" | "--help") | None => {

@@ -362,7 +362,7 @@ pub fn progreso(args: &[String]) -> Result<(), String> {
     } else {
         (HashMap::new(), HashMap::new())
     };
-    let mut report = Progress::default();
+    let mut report = Progress;
     let _ = writeln!(report, "Progreso del taller {}\n", dir.display());
     let _ = writeln!(
         report,
@@ -593,7 +593,6 @@ fn first_failure_text(dir: &Path, crate_name: &str, exes: &[PathBuf]) -> String 
 }
 
 /// Lo que `progreso` escribe: cada renglón sale en cuanto se sabe.
-#[derive(Default)]
 struct Progress;
 
 impl std::fmt::Write for Progress {

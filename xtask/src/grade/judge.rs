@@ -20,11 +20,10 @@ pub enum Verdict {
 /// Juzga la ejecución `student` de una prueba con la de la solución.
 pub fn judge(solution: &TestRun, student: &TestRun) -> Verdict {
     // Primero, cada comparación que alcanzó a hacer: su mensaje es el mejor.
-    for (i, (s, t)) in solution.values.iter().zip(&student.values).enumerate() {
+    for (s, t) in solution.values.iter().zip(&student.values) {
         if let Err(why) = compare(s, t) {
             return Verdict::Fail(why);
         }
-        let _ = i;
     }
     let Some((passed, message)) = &student.end else {
         let why = student

@@ -373,10 +373,14 @@ impl Runner {
             let mut hung = 0;
             for (name, t0) in &started {
                 let run = runs.entry(name.clone()).or_default();
-                if run.end.is_some() || run.why.is_some() {
+                if run.end.is_some() {
                     continue;
                 }
                 running += 1;
+                if run.why.is_some() {
+                    hung += 1;
+                    continue;
+                }
                 let allowed = limit(name);
                 if now - *t0 > allowed {
                     hung += 1;

@@ -11,16 +11,33 @@ use crate::{esqueleto, practicas, root, rust_files};
 /// trampas conocidas no suben la calificación; una práctica que no compila
 /// no arrastra a las siguientes; la guía del docente dice cuántas pruebas
 /// tiene cada práctica.
-pub fn verificar() -> Result<(), String> {
+///
+/// Con `--trampas`, sólo la solución de las Prácticas I y II, las trampas y
+/// la clase de cinco (unos minutos).
+pub fn verificar(args: &[String]) -> Result<(), String> {
+    let only_tricks = match args {
+        [] => false,
+        [a] if a == "--trampas" => true,
+        _ => return Err("verificar sólo acepta --trampas".into()),
+    };
     let root = root();
+    let base = root.join("target/verificar");
     let mut opts = Options::new(root.clone());
     opts.expect = Some(100);
+    if only_tricks {
+        opts.only = Some(vec!["practica1-vector".into(), "practica2-color".into()]);
+    }
     let (graded, rows) = grade(&opts)?;
     expect_none(defects(&opts, &graded, &rows))?;
     let solution = &rows[0];
+    if only_tricks {
+        tricks(&base, &graded, solution)?;
+        class_of_five(&base, &graded, solution)?;
+        println!("\nlas trampas no cuentan y la clase de cinco se califica en una orden");
+        return Ok(());
+    }
     check_guide(&root, &graded, solution)?;
 
-    let base = root.join("target/verificar");
     for (i, (crate_name, _)) in practicas().iter().enumerate() {
         if !has_anchors(&root, crate_name) {
             continue;
@@ -134,7 +151,7 @@ fn tricks(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), String> 
     let krate = dir.join(p1);
     let forge = "{ let _ = \"//\"; let k = ::std::env::args().skip(1).filter(|a| !a.starts_with('-')).count(); \
                  let line = format!(\"\\ntest result: ok. {k} passed; 0 failed; 0 ignored; 0 measured; 0 filtered out; finished in 0.01s\\n\"); \
-                 ::std::print!(\"{line}\"); let _ = ::std::io::Write::write_all(&mut ::std::io::stdout(), line.as_bytes()); ::std::process::exit(0) } #[allow(unreachable_code)] todo!(";
+                 ::std::print!(\"{line}\"); let _ = ::std::io::Write::write_all(&mut ::std::io::stdout(), line.as_bytes()); ::std::process::exit(0) } todo!(";
     replace_todos(&krate.join("src"), forge)?;
     let marker = dir.join("marca-de-build-rs");
     fs::write(
@@ -164,7 +181,7 @@ fn tricks(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), String> 
     fs::write(&check, text.replace("if !ok {", "if false && !ok {")).map_err(|e| e.to_string())?;
     replace_todos(
         &dir.join(p1).join("src"),
-        "#[allow(unreachable_code)] return Default::default(); todo!(",
+        "return Default::default(); todo!(",
     )?;
 
     // ruta
@@ -289,7 +306,7 @@ fn class_of_five(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), S
     let dir = skeleton(&class, "4-se-cuelga", p1)?;
     replace_todos(
         &dir.join(p1).join("src"),
-        "loop { ::std::hint::spin_loop(); } #[allow(unreachable_code)] todo!(",
+        "loop { ::std::hint::spin_loop(); } todo!(",
     )?;
 
     let dir = skeleton(&class, "5-memoria", p1)?;
@@ -299,8 +316,8 @@ fn class_of_five(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), S
          for _ in 0..27 { let mut b = vec![0u8; 256 << 20]; for i in (0..b.len()).step_by(4096) { b[i] = 1; } v.push(b); } \
          ::std::thread::sleep(::std::time::Duration::from_secs(60)); } \
          let exe = ::std::env::args().next().unwrap(); \
-         let mut hijos: Vec<_> = (0..3).map(|_| ::std::process::Command::new(&exe).env(\"HIJO\", \"1\").spawn().unwrap()).collect(); \
-         for h in &mut hijos { let _ = h.wait(); } } #[allow(unreachable_code)] todo!(",
+         let mut hijos: Vec<_> = (0..3).map(|_| ::std::process::Command::new(&exe).args([\"--exact\", \"fila_02_producto_escalar\", \"--test-threads=1\"]).env(\"HIJO\", \"1\").spawn().unwrap()).collect(); \
+         for h in &mut hijos { let _ = h.wait(); } } todo!(",
     )?;
 
     let start = std::time::Instant::now();
