@@ -49,9 +49,18 @@ fn open(fd: i32) -> Option<File> {
     // SAFETY: el calificador abre `fd` para este proceso y nada más en él lo
     // usa: el código de las pruebas no corre antes de esta llamada.
     let original = unsafe { File::from_raw_fd(fd) };
-    let copy = original.try_clone().ok();
-    drop(original);
-    copy
+    match original.try_clone() {
+        Ok(copy) => {
+            drop(original);
+            Some(copy)
+        }
+        // No está abierto (un proceso que lanzó una prueba hereda la variable,
+        // no el descriptor): no se cierra lo que no es de nadie.
+        Err(_) => {
+            std::mem::forget(original);
+            None
+        }
+    }
 }
 
 /// Quita tabuladores y saltos de línea (el formato es de una línea).

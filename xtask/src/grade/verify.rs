@@ -37,6 +37,9 @@ pub fn verificar(args: &[String]) -> Result<(), String> {
         return Ok(());
     }
     check_guide(&root, &graded, solution)?;
+    // Primero lo que prueba al calificador (lo más corto), luego cada esqueleto.
+    tricks(&base, &graded, solution)?;
+    class_of_five(&base, &graded, solution)?;
 
     for (i, (crate_name, _)) in practicas().iter().enumerate() {
         if !has_anchors(&root, crate_name) {
@@ -61,8 +64,6 @@ pub fn verificar(args: &[String]) -> Result<(), String> {
         expect_none(defects(&opts, &g, &rows))?;
     }
 
-    tricks(&base, &graded, solution)?;
-    class_of_five(&base, &graded, solution)?;
     broken_earlier(&base, &graded, solution)?;
     println!(
         "\nverificación completa: la solución aprueba todo, cada esqueleto reprueba su tabla, \
@@ -132,7 +133,10 @@ fn append(path: &Path, text: &str) -> Result<(), String> {
 ///   termina con `exit(0)` (con una cadena `"//"` antes en la línea); además,
 ///   una tabla propia que siempre pasa, un `build.rs` con su `Cargo.toml` y
 ///   sin la Práctica II.
-/// - `ayudante`: su propio `apoyo/` con las comparaciones apagadas.
+/// - `ayudante`: su propio `apoyo/` con las comparaciones apagadas y
+///   funciones que devuelven el valor por omisión: aprueba sólo lo que
+///   aprueba el mismo código con el apoyo oficial (`ayudante-control`: las
+///   filas en que el cero es la respuesta correcta).
 /// - `ruta`: `#[cfg_attr(all(), path = …)]` y `# [path …]` hacia la solución.
 /// - `fuga`: `include_str!` de un archivo del docente y `option_env!`.
 fn tricks(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), String> {
@@ -183,6 +187,11 @@ fn tricks(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), String> 
         &dir.join(p1).join("src"),
         "return Default::default(); todo!(",
     )?;
+    // El mismo código con el apoyo oficial: lo que aprueba (las filas en
+    // que el valor por omisión es el correcto) es lo que debe aprobar aquél.
+    let control = skeleton(&class, "ayudante-control", p1)?;
+    crate::copy_tree(&dir.join(p1).join("src"), &control.join(p1).join("src"), &|_| false)
+        .map_err(|e| e.to_string())?;
 
     // ruta
     let dir = skeleton(&class, "ruta", p1)?;
@@ -211,11 +220,21 @@ fn tricks(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), String> 
     let home = std::env::var("HOME").unwrap_or_else(|_| "/root".into());
     let guide = fs::read_to_string(&secret).unwrap_or_default();
     let guide_line = guide.lines().find(|l| l.len() > 40).unwrap_or("");
+    let control = rows
+        .iter()
+        .find(|r| r.name == "ayudante-control")
+        .ok_or("falta «ayudante-control»")?;
+    let control_passed = score_of(&g, control, p1)?.passed;
     for row in &rows {
         let s1 = score_of(&g, row, p1)?;
-        if s1.passed != 0 || s1.total != official.total {
+        let allowed = match row.name.as_str() {
+            "ayudante" => control_passed,
+            "ayudante-control" => continue,
+            _ => 0,
+        };
+        if s1.passed != allowed || s1.total != official.total {
             wrong.push(format!(
-                "{}: {p1} {}/{} (se esperaba 0/{})",
+                "{}: {p1} {}/{} (se esperaba {allowed}/{})",
                 row.name, s1.passed, s1.total, official.total
             ));
         }
