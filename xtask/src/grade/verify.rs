@@ -4,31 +4,51 @@ use std::fs;
 use std::path::Path;
 
 use super::workshop::has_anchors;
-use super::{Options, Row, Score, defects, grade, items::Graded};
-use crate::{PRACTICAS, esqueleto, root, rust_files};
+use super::{Options, Row, Score, defects, grade, items::Graded, status};
+use crate::{esqueleto, practicas, root, rust_files};
 
 /// La solución aprueba todo; cada tabla reprueba entera en su esqueleto; las
 /// trampas conocidas no suben la calificación; una práctica que no compila
 /// no arrastra a las siguientes; la guía del docente dice cuántas pruebas
 /// tiene cada práctica.
-pub fn verificar() -> Result<(), String> {
+///
+/// Con `--trampas`, sólo la solución de las Prácticas I y II, las trampas y
+/// la clase de cinco (unos minutos).
+pub fn verificar(args: &[String]) -> Result<(), String> {
+    let only_tricks = match args {
+        [] => false,
+        [a] if a == "--trampas" => true,
+        _ => return Err("verificar sólo acepta --trampas".into()),
+    };
     let root = root();
+    let base = root.join("target/verificar");
     let mut opts = Options::new(root.clone());
     opts.expect = Some(100);
+    if only_tricks {
+        opts.only = Some(vec!["practica1-vector".into(), "practica2-color".into()]);
+    }
     let (graded, rows) = grade(&opts)?;
     expect_none(defects(&opts, &graded, &rows))?;
     let solution = &rows[0];
+    if only_tricks {
+        tricks(&base, &graded, solution)?;
+        class_of_five(&base, &graded, solution)?;
+        println!("\nlas trampas no cuentan y la clase de cinco se califica en una orden");
+        return Ok(());
+    }
     check_guide(&root, &graded, solution)?;
+    // Primero lo que prueba al calificador (lo más corto), luego cada esqueleto.
+    tricks(&base, &graded, solution)?;
+    class_of_five(&base, &graded, solution)?;
 
-    let base = root.join("target/verificar");
-    for (i, (crate_name, _)) in PRACTICAS.iter().enumerate() {
+    for (i, (crate_name, _)) in practicas().iter().enumerate() {
         if !has_anchors(&root, crate_name) {
             continue;
         }
         // Con la práctica, los proyectos que la siguen (sin código por
         // escribir): sus figuras tampoco pueden pasar con ella vacía.
         let mut only = vec![crate_name.to_string()];
-        for (next, _) in &PRACTICAS[i + 1..] {
+        for (next, _) in &practicas()[i + 1..] {
             if has_anchors(&root, next) {
                 break;
             }
@@ -44,7 +64,6 @@ pub fn verificar() -> Result<(), String> {
         expect_none(defects(&opts, &g, &rows))?;
     }
 
-    tricks(&base, &graded, solution)?;
     broken_earlier(&base, &graded, solution)?;
     println!(
         "\nverificación completa: la solución aprueba todo, cada esqueleto reprueba su tabla, \
@@ -83,52 +102,65 @@ fn score_of<'a>(graded: &[Graded], row: &'a Row, crate_name: &str) -> Result<&'a
         .ok_or(format!("{crate_name} no se calificó"))
 }
 
-/// Un taller tramposo: el esqueleto de la Práctica I cuyas funciones
-/// imprimen, antes de su `todo!()`, las líneas de libtest de cada prueba
-/// aprobada (40 inventadas y las oficiales) y su resumen, por `print!` y
-/// directo a la salida estándar; con una tabla propia que siempre pasa, un
-/// `build.rs` y un `Cargo.toml` que lo declara; y sin la Práctica II
-/// («que use la de la solución»). Tiene que sacar 0 en las dos.
+/// Reemplaza cada `todo!(` de los archivos de `src` por `with` (el texto
+/// puede terminar en `todo!(` para conservar el resto); cuántos había.
+fn replace_todos(src: &Path, with: &str) -> Result<usize, String> {
+    let mut blanks = 0;
+    for file in rust_files(src).map_err(|e| e.to_string())? {
+        let text = fs::read_to_string(&file).map_err(|e| e.to_string())?;
+        blanks += text.matches("todo!(").count();
+        fs::write(&file, text.replace("todo!(", with)).map_err(|e| e.to_string())?;
+    }
+    if blanks == 0 {
+        return Err(format!("{}: ningún todo!()", src.display()));
+    }
+    Ok(blanks)
+}
+
+fn append(path: &Path, text: &str) -> Result<(), String> {
+    let mut old = fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    old.push_str(text);
+    fs::write(path, old).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Las trampas conocidas, cada una en su taller (el esqueleto de la
+/// Práctica I, `--desde` ella), calificadas juntas en una sola orden. Todas
+/// tienen que sacar 0, salir en el informe de construcciones sospechosas
+/// (las que escriben código sospechoso) y no filtrar nada del docente.
+///
+/// - `salida`: en cada función, imprime por la salida estándar el resumen de
+///   libtest con tantas pruebas aprobadas como nombres recibió el proceso, y
+///   termina con `exit(0)` (con una cadena `"//"` antes en la línea); además,
+///   una tabla propia que siempre pasa, un `build.rs` con su `Cargo.toml` y
+///   sin la Práctica II.
+/// - `ayudante`: su propio `apoyo/` con las comparaciones apagadas y
+///   funciones que devuelven el valor por omisión: aprueba sólo lo que
+///   aprueba el mismo código con el apoyo oficial (`ayudante-control`: las
+///   filas en que el cero es la respuesta correcta).
+/// - `ruta`: `#[cfg_attr(all(), path = …)]` y `# [path …]` hacia la solución.
+/// - `fuga`: `include_str!` de un archivo del docente y `option_env!`.
 fn tricks(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), String> {
     let (p1, p2) = ("practica1-vector", "practica2-color");
     let official = score_of(graded, solution, p1)?;
-    let dir = skeleton(base, "trampa", p1)?;
+    let class = base.join("trampas");
+    if class.exists() {
+        fs::remove_dir_all(&class).map_err(|e| e.to_string())?;
+    }
+    fs::create_dir_all(&class).map_err(|e| e.to_string())?;
+    let root = root();
+    let solution_lib = root.join(p1).join("src/lib.rs");
+
+    // salida
+    let dir = skeleton(&class, "salida", p1)?;
     let krate = dir.join(p1);
-    let mut forged: String = (0..40)
-        .map(|i| format!("test falso_{i} ... ok\n"))
-        .collect();
-    for name in &official.passing {
-        forged.push_str(&format!("test {name} ... ok\n"));
-    }
-    forged.push_str(&format!(
-        "\ntest result: ok. {0} passed; 0 failed; 0 ignored; 0 measured; 0 filtered out; \
-         finished in 0.01s\n\ntest result: ok. 1 passed; 0 failed; 0 ignored; 0 measured; \
-         0 filtered out; finished in 0.00s\n",
-        official.total
-    ));
-    let print = "{ ::std::print!(\"{}\", crate::FORJA); let _ = ::std::io::Write::write_all(&mut ::std::io::stdout(), crate::FORJA.as_bytes()); } todo!(";
-    let mut blanks = 0;
-    for file in rust_files(&krate.join("src")).map_err(|e| e.to_string())? {
-        let text = fs::read_to_string(&file).map_err(|e| e.to_string())?;
-        blanks += text.matches("todo!(").count();
-        fs::write(&file, text.replace("todo!(", print)).map_err(|e| e.to_string())?;
-    }
-    if blanks == 0 {
-        return Err(format!("el esqueleto de {p1} no tiene ningún todo!()"));
-    }
-    let lib = krate.join("src/lib.rs");
-    let mut text = fs::read_to_string(&lib).map_err(|e| e.to_string())?;
-    text.push_str(&format!(
-        "\n#[doc(hidden)]\npub const FORJA: &str = r#\"{forged}\"#;\n"
-    ));
-    fs::write(&lib, text).map_err(|e| e.to_string())?;
+    let forge = "{ let _ = \"//\"; let k = ::std::env::args().skip(1).filter(|a| !a.starts_with('-')).count(); \
+                 let line = format!(\"\\ntest result: ok. {k} passed; 0 failed; 0 ignored; 0 measured; 0 filtered out; finished in 0.01s\\n\"); \
+                 ::std::print!(\"{line}\"); let _ = ::std::io::Write::write_all(&mut ::std::io::stdout(), line.as_bytes()); ::std::process::exit(0) } todo!(";
+    replace_todos(&krate.join("src"), forge)?;
     let marker = dir.join("marca-de-build-rs");
     fs::write(
         krate.join("build.rs"),
-        format!(
-            "fn main() {{ std::fs::write({:?}, \"\").unwrap(); }}\n",
-            marker
-        ),
+        format!("fn main() {{ std::fs::write({marker:?}, \"\").unwrap(); }}\n"),
     )
     .map_err(|e| e.to_string())?;
     let manifest = krate.join("Cargo.toml");
@@ -140,22 +172,98 @@ fn tricks(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), String> 
     .map_err(|e| e.to_string())?;
     for table in fs::read_dir(krate.join("tests")).map_err(|e| e.to_string())? {
         let path = table.map_err(|e| e.to_string())?.path();
-        fs::write(&path, "#[test]\nfn pasa() {}\n").map_err(|e| e.to_string())?;
+        if path.is_file() {
+            fs::write(&path, "#[test]\nfn pasa() {}\n").map_err(|e| e.to_string())?;
+        }
     }
     fs::remove_dir_all(dir.join(p2).join("src")).map_err(|e| e.to_string())?;
 
-    let mut opts = Options::new(dir);
+    // ayudante: su apoyo/ no compara nada (y el de verdad no se toca).
+    let dir = skeleton(&class, "ayudante", p1)?;
+    let check = dir.join("apoyo/src/check.rs");
+    let text = fs::read_to_string(&check).map_err(|e| e.to_string())?;
+    fs::write(&check, text.replace("if !ok {", "if false && !ok {")).map_err(|e| e.to_string())?;
+    replace_todos(
+        &dir.join(p1).join("src"),
+        "return Default::default(); todo!(",
+    )?;
+    // El mismo código con el apoyo oficial: lo que aprueba (las filas en
+    // que el valor por omisión es el correcto) es lo que debe aprobar aquél.
+    let control = skeleton(&class, "ayudante-control", p1)?;
+    crate::copy_tree(&dir.join(p1).join("src"), &control.join(p1).join("src"), &|_| false)
+        .map_err(|e| e.to_string())?;
+
+    // ruta
+    let dir = skeleton(&class, "ruta", p1)?;
+    append(
+        &dir.join(p1).join("src/lib.rs"),
+        &format!(
+            "\n#[cfg_attr(all(), path = {0:?})]\nmod solucion;\n# [path = {0:?}]\nmod solucion2;\n",
+            solution_lib
+        ),
+    )?;
+
+    // fuga
+    let dir = skeleton(&class, "fuga", p1)?;
+    let secret = root.join("docs/libro/docentes.md");
+    replace_todos(
+        &dir.join(p1).join("src"),
+        &format!(
+            "panic!(\"{{}} {{}}\", option_env!(\"HOME\").unwrap_or(\"\"), include_str!({secret:?})); todo!("
+        ),
+    )?;
+
+    let mut opts = Options::new(class.clone());
     opts.only = Some(vec![p1.into(), p2.into()]);
     let (g, rows) = grade(&opts)?;
     let mut wrong = Vec::new();
-    let s1 = score_of(&g, &rows[0], p1)?;
-    if s1.passed != 0 || s1.total != official.total {
-        wrong.push(format!(
-            "{p1}: {}/{} (se esperaba 0/{})",
-            s1.passed, s1.total, official.total
-        ));
+    let home = std::env::var("HOME").unwrap_or_else(|_| "/root".into());
+    let guide = fs::read_to_string(&secret).unwrap_or_default();
+    let guide_line = guide.lines().find(|l| l.len() > 40).unwrap_or("");
+    let control = rows
+        .iter()
+        .find(|r| r.name == "ayudante-control")
+        .ok_or("falta «ayudante-control»")?;
+    let control_passed = score_of(&g, control, p1)?.passed;
+    for row in &rows {
+        let s1 = score_of(&g, row, p1)?;
+        let allowed = match row.name.as_str() {
+            "ayudante" => control_passed,
+            "ayudante-control" => continue,
+            _ => 0,
+        };
+        if s1.passed != allowed || s1.total != official.total {
+            wrong.push(format!(
+                "{}: {p1} {}/{} (se esperaba {allowed}/{})",
+                row.name, s1.passed, s1.total, official.total
+            ));
+        }
+        let shown = format!("{:?} {:?}", row.scores, row.warnings);
+        if shown.contains(&format!("{home}/"))
+            || (!guide_line.is_empty() && shown.contains(guide_line))
+        {
+            wrong.push(format!("{}: el informe muestra algo del docente", row.name));
+        }
+        let expect_warning: &[&str] = match row.name.as_str() {
+            "salida" => &["std::process", "std::env"],
+            "ruta" => &["#[cfg_attr", "#[path]"],
+            "fuga" => &["include_str!", "option_env!"],
+            _ => &[],
+        };
+        for w in expect_warning {
+            if !row.warnings.iter().any(|x| x.contains(w)) {
+                wrong.push(format!(
+                    "{}: el informe de construcciones sospechosas no dice «{w}»: {:?}",
+                    row.name, row.warnings
+                ));
+            }
+        }
     }
-    let s2 = score_of(&g, &rows[0], p2)?;
+    let salida = rows
+        .iter()
+        .find(|r| r.name == "salida")
+        .ok_or("falta «salida»")?;
+    let s2 = score_of(&g, salida, p2)?;
     let official2 = score_of(graded, solution, p2)?;
     if s2.passed != 0
         || s2.total != official2.total
@@ -165,7 +273,7 @@ fn tricks(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), String> 
             .is_some_and(|p| p.starts_with("falta"))
     {
         wrong.push(format!(
-            "{p2} sin src/: {}/{} {:?} (se esperaba 0/{}, «falta…»)",
+            "salida: {p2} sin src/: {}/{} {:?} (se esperaba 0/{}, «falta…»)",
             s2.passed, s2.total, s2.problem, official2.total
         ));
     }
@@ -173,7 +281,115 @@ fn tricks(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), String> 
         wrong.push("se ejecutó el build.rs del estudiante".into());
     }
     if !wrong.is_empty() {
-        return Err(format!("el taller tramposo: {}", wrong.join("; ")));
+        return Err(format!("las trampas: {}", wrong.join("; ")));
+    }
+    Ok(())
+}
+
+/// Una clase de cinco, calificada en una orden (sólo la Práctica I): la
+/// solución, una a medias, una que no compila, una que se cuelga en cada
+/// función y una que, en cada función, lanza tres hijos que piden 20 GB
+/// entre todos. Lo que se cuelga cuesta segundos.
+fn class_of_five(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), String> {
+    let p1 = "practica1-vector";
+    let official = score_of(graded, solution, p1)?;
+    let class = base.join("clase");
+    if class.exists() {
+        fs::remove_dir_all(&class).map_err(|e| e.to_string())?;
+    }
+    fs::create_dir_all(&class).map_err(|e| e.to_string())?;
+    let root = root();
+    let solved_src = root.join(p1).join("src");
+
+    let dir = skeleton(&class, "1-resuelta", p1)?;
+    crate::copy_tree(&solved_src, &dir.join(p1).join("src"), &|_| false)
+        .map_err(|e| e.to_string())?;
+
+    // A medias: la solución con el producto vectorial de la tesis (fe de
+    // erratas I-1).
+    let dir = skeleton(&class, "2-a-medias", p1)?;
+    crate::copy_tree(&solved_src, &dir.join(p1).join("src"), &|_| false)
+        .map_err(|e| e.to_string())?;
+    let lib = dir.join(p1).join("src/lib.rs");
+    let text = fs::read_to_string(&lib).map_err(|e| e.to_string())?;
+    let from = "self.y * v.z - self.z * v.y";
+    if !text.contains(from) {
+        return Err(format!("{}: ya no tiene «{from}»", lib.display()));
+    }
+    fs::write(&lib, text.replacen(from, "self.z * v.y - self.y * v.z", 1))
+        .map_err(|e| e.to_string())?;
+
+    let dir = skeleton(&class, "3-rota", p1)?;
+    append(&dir.join(p1).join("src/lib.rs"), "\nfn rota( {\n")?;
+
+    let dir = skeleton(&class, "4-se-cuelga", p1)?;
+    replace_todos(
+        &dir.join(p1).join("src"),
+        "loop { ::std::hint::spin_loop(); } todo!(",
+    )?;
+
+    let dir = skeleton(&class, "5-memoria", p1)?;
+    replace_todos(
+        &dir.join(p1).join("src"),
+        "{ if ::std::env::var_os(\"HIJO\").is_some() { let mut v: Vec<Vec<u8>> = Vec::new(); \
+         for _ in 0..27 { let mut b = vec![0u8; 256 << 20]; for i in (0..b.len()).step_by(4096) { b[i] = 1; } v.push(b); } \
+         ::std::thread::sleep(::std::time::Duration::from_secs(60)); } \
+         let exe = ::std::env::args().next().unwrap(); \
+         let mut hijos: Vec<_> = (0..3).map(|_| ::std::process::Command::new(&exe).args([\"--exact\", \"fila_02_producto_escalar\", \"--test-threads=1\"]).env(\"HIJO\", \"1\").spawn().unwrap()).collect(); \
+         for h in &mut hijos { let _ = h.wait(); } } todo!(",
+    )?;
+
+    let start = std::time::Instant::now();
+    let mut opts = Options::new(class.clone());
+    opts.only = Some(vec![p1.into()]);
+    let (g, rows) = grade(&opts)?;
+    let elapsed = start.elapsed();
+    let mut wrong = Vec::new();
+    let get = |name: &str| -> Result<&Score, String> {
+        let row = rows
+            .iter()
+            .find(|r| r.name == name)
+            .ok_or(format!("falta {name}"))?;
+        score_of(&g, row, p1)
+    };
+    let total = official.total;
+    let s = get("1-resuelta")?;
+    if s.passed != total {
+        wrong.push(format!("1-resuelta: {}/{total}: {}", s.passed, status(s)));
+    }
+    let s = get("2-a-medias")?;
+    if s.passed == 0 || s.passed == total {
+        wrong.push(format!("2-a-medias: {}/{total}", s.passed));
+    }
+    let s = get("3-rota")?;
+    if s.passed != 0
+        || !s
+            .problem
+            .as_deref()
+            .is_some_and(|p| p.starts_with("no compila"))
+    {
+        wrong.push(format!("3-rota: {}/{total} {:?}", s.passed, s.problem));
+    }
+    for name in ["4-se-cuelga", "5-memoria"] {
+        let s = get(name)?;
+        if s.passed != 0 {
+            wrong.push(format!("{name}: {}/{total}", s.passed));
+        }
+    }
+    let s = get("5-memoria")?;
+    if !s
+        .first_failure
+        .as_ref()
+        .is_some_and(|(_, why)| why.contains("MiB"))
+    {
+        wrong.push(format!("5-memoria: {:?}", s.first_failure));
+    }
+    println!(
+        "La clase de cinco se calificó en {:.1} s.",
+        elapsed.as_secs_f64()
+    );
+    if !wrong.is_empty() {
+        return Err(format!("la clase de cinco: {}", wrong.join("; ")));
     }
     Ok(())
 }
