@@ -23,7 +23,8 @@ cargo build --quiet -p docs --target-dir target/mdbook
 
 crates="practica1_vector practica2_color practica3_primitivas practica4_escena
 practica5_trazado proyecto1 practica6_luces practica7_phong practica8_reflexion
-practica9_oversampling proyecto2 muestreo tema3_paralelo"
+practica9_oversampling proyecto2 muestreo tema3_paralelo tema1_mallas
+tema2_texturas tema4_estructuras"
 externs=""
 for c in $crates; do
     externs="$externs --extern $c"

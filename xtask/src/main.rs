@@ -310,6 +310,13 @@ fn libro() -> Result<(), String> {
             progress::HINTS_FILE
         );
     }
+    let quoted = book::write_quotes(&root)?;
+    if quoted > 0 {
+        println!("números medidos puestos al día desde sus datos en {quoted} páginas");
+    }
+    for problem in book::dangling_report(&root) {
+        eprintln!("aviso: {problem}");
+    }
     let chapters = book::write_chapters(&root)?;
     println!(
         "{chapters} capítulos de prácticas escritos en docs/libro/{}/",
