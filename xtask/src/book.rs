@@ -239,7 +239,7 @@ pub fn write_chapters(root: &Path) -> Result<usize, String> {
 //   nombres de las columnas) o una página con tablas de Markdown (se usa la
 //   primera tabla que tenga todas las columnas nombradas);
 // - FILTROS: `col=valor` separados por comas; un valor que termina en `*`
-//   es un prefijo. Sin `min`/`max` deben dejar exactamente una fila;
+//   es un prefijo, y `col=a|b` acepta cualquiera de los dos. Sin `min`/`max` deben dejar exactamente una fila;
 // - `A / B`: el cociente; con `min`/`max` y `por COL`, el mínimo o el máximo
 //   de los cocientes de las filas de A y B que tienen el mismo valor en COL;
 // - FORMATO: `.N` (N decimales) o `int` (entero con espacios cada tres
@@ -385,10 +385,11 @@ impl Term {
             .filter(|row| {
                 keys.iter().all(|(c, v)| {
                     let cell = row.get(*c).map_or("", String::as_str);
-                    match v.strip_suffix('*') {
+                    // `a|b|c`: cualquiera de los valores.
+                    v.split('|').any(|v| match v.strip_suffix('*') {
                         Some(prefix) => cell.starts_with(prefix),
-                        None => cell == v.as_str(),
-                    }
+                        None => cell == v,
+                    })
                 })
             })
             .collect())
@@ -620,23 +621,24 @@ pub fn named_paths(text: &str) -> Vec<String> {
         let mut parts = line.split('`');
         parts.next();
         while let (Some(code), Some(_)) = (parts.next(), parts.next()) {
-            candidates.push(code.to_string());
+            candidates.push((code.to_string(), false));
         }
         // Destinos de enlaces e imágenes: «](destino)».
         let mut rest = line;
         while let Some(k) = rest.find("](") {
             let after = &rest[k + 2..];
             if let Some(end) = after.find(')') {
-                candidates.push(after[..end].to_string());
+                candidates.push((after[..end].to_string(), true));
             }
             rest = &rest[k + 2..];
         }
-        for c in candidates {
+        for (c, link) in candidates {
             let c = c.trim();
             let c = c.split('#').next().unwrap_or("");
             // Una ruta con carpeta: `tests/escena.rs`, `escenas/`. Un nombre
-            // suelto (`escena.png`) suele ser un ejemplo, no un archivo.
-            let looks_like_path = c.contains('/')
+            // suelto (`escena.png`) suele ser un ejemplo, no un archivo;
+            // como destino de un enlace, es un archivo.
+            let looks_like_path = (c.contains('/') || (link && c.contains('.')))
                 && (c.ends_with('/') || FILE_ENDINGS.iter().any(|e| c.ends_with(e)))
                 && c.starts_with(|ch: char| ch.is_ascii_alphabetic() || ch == '.');
             let placeholder = c.chars().any(|ch| {
@@ -829,7 +831,9 @@ mod tests {
     #[test]
     fn a_readme_link_into_the_book_is_relative_to_the_chapter() {
         assert_eq!(
-            chapter("[![Figura](../docs/libro/mallas/m.png)](../docs/libro/mallas/m.png) y [erratas](../docs/libro/erratas.md#c4).\n"),
+            chapter(
+                "[![Figura](../docs/libro/mallas/m.png)](../docs/libro/mallas/m.png) y [erratas](../docs/libro/erratas.md#c4).\n"
+            ),
             "[![Figura](../mallas/m.png)](../mallas/m.png) y [erratas](../erratas.md#c4).\n"
         );
     }
@@ -928,12 +932,13 @@ mod tests {
         let page = root.join("tema1-mallas/README.md");
         let ids = errata_ids(&root);
         assert!(ids.iter().any(|i| i == "C4-1") && ids.iter().any(|i| i == "IX-6"));
-        let text = "Ver `tests/tabla_4_1_1.rs` y `tests/no_existe.rs`, la fe de erratas §12, C4-1 y C4-99.";
+        let text = "Ver `tests/tabla_4_1_1.rs` y `tests/no_existe.rs`, la fe de erratas §12, C4-1 y C4-99.\n[ok](../docs/libro/erratas.md) [roto](nada.md)";
         let problems = dangling_names(&root, &page, text, &ids);
-        assert_eq!(problems.len(), 3, "{problems:?}");
+        assert_eq!(problems.len(), 4, "{problems:?}");
         assert!(problems[0].contains("tests/no_existe.rs"));
-        assert!(problems[1].contains("C4-99"));
-        assert!(problems[2].contains("§"));
+        assert!(problems[1].contains("nada.md"));
+        assert!(problems[2].contains("C4-99"));
+        assert!(problems[3].contains("§"));
     }
 
     #[test]
