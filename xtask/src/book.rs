@@ -496,7 +496,8 @@ pub fn evaluate_quote(root: &Path, spec: &str) -> Result<String, String> {
 fn format_number(value: f64, format: &str) -> Result<String, String> {
     let (scale, format) = match format.strip_prefix('x') {
         Some(f) => {
-            let end = f.find(['.', 'i']).unwrap_or(f.len());
+            // `x1000 int`, `x0.1446 .1` o, sin espacio, `x1000.0`.
+            let end = f.find(' ').or_else(|| f.rfind('.')).unwrap_or(f.len());
             let k: f64 = f[..end]
                 .trim()
                 .parse()
