@@ -86,6 +86,44 @@ pub fn face_normal(a: Vector3, b: Vector3, c: Vector3) -> Vector3 {
         .unwrap_or(Vector3::ZERO)
 }
 
+/// Cuánto debe mirar hacia el ojo, como mínimo, una normal de sombreado:
+/// el coseno del ángulo con la dirección hacia el ojo.
+const MIN_FACING: f64 = 0.02;
+
+/// La normal interpolada `n`, corregida para que el sombreado no vea una
+/// cara que el rayo no ve: del mismo lado que la normal de la cara `face`
+/// (en una malla con caras de orientación contraria a la de sus vecinas,
+/// las normales de los vértices apuntan al otro lado), y doblada hacia la
+/// cara lo justo para que mire al ojo (`direction` es la del rayo). Sin la
+/// corrección, un punto cuya normal interpolada da la espalda al ojo se
+/// ilumina con las luces del otro lado y su rayo de sombra sale del lado
+/// del ojo: choca con la propia malla y el píxel queda negro.
+fn facing_the_eye(n: Vector3, face: Vector3, direction: Vector3) -> Vector3 {
+    let n = if n.dot(face) < 0.0 { -n } else { n };
+    // Del lado que ve el rayo: así piensa `facing_normal` (Práctica VII).
+    let (n, g) = if face.dot(direction) > 0.0 {
+        (-n, -face)
+    } else {
+        (n, face)
+    };
+    let view = -direction;
+    let (nv, gv) = (n.dot(view), g.dot(view));
+    let bent = if nv >= MIN_FACING || gv <= nv {
+        n
+    } else {
+        // (1 − α)·n + α·g mira al ojo con coseno MIN_FACING (o con el de la
+        // cara, si la cara misma es más rasante).
+        let alpha = ((MIN_FACING.min(gv) - nv) / (gv - nv)).clamp(0.0, 1.0);
+        (n * (1.0 - alpha) + g * alpha).try_normalize().unwrap_or(g)
+    };
+    // De vuelta a la orientación de la cara.
+    if face.dot(direction) > 0.0 {
+        -bent
+    } else {
+        bent
+    }
+}
+
 impl Mesh {
     /// La malla de esos vértices y triángulos (los índices ya revisados),
     /// con normales de cara y caja; `normals` y `texcoords` pueden venir
@@ -201,7 +239,8 @@ impl Mesh {
             let n = self.normals[a] * weights[0]
                 + self.normals[b] * weights[1]
                 + self.normals[c] * weights[2];
-            result.shading_normal = n.try_normalize().unwrap_or(normal);
+            let n = n.try_normalize().unwrap_or(normal);
+            result.shading_normal = facing_the_eye(n, normal, ray.direction);
         }
         result.uv = if self.texcoords.is_empty() {
             [hit.u, hit.v]
