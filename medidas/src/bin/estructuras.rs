@@ -1,4 +1,6 @@
 //! `cargo run --release -p medidas --bin estructuras -- [MALLA.obj[.gz] …]`
+//! (o `-- --desde-csv`: sólo vuelve a dibujar `grafica.svg` con el
+//! `datos.csv` que ya está, sin medir)
 //!
 //! La gráfica «Estructuras: tiempo contra primitivas» del libro: para cada
 //! escena (las de la tesis, la sphereflake de Haines de niveles 1 a 5, la
@@ -272,6 +274,25 @@ fn measure_obvhs(
 
 fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    if std::env::args().nth(1).as_deref() == Some("--desde-csv") {
+        let out = root.join("docs/libro/estructuras");
+        let text = std::fs::read_to_string(out.join("datos.csv")).expect("se puede leer datos.csv");
+        match rows_from_csv(&text) {
+            Ok(rows) => {
+                std::fs::write(out.join("grafica.svg"), svg(&rows))
+                    .expect("se puede escribir el SVG");
+                println!(
+                    "Gráfica vuelta a dibujar en {}",
+                    out.join("grafica.svg").display()
+                );
+            }
+            Err(e) => {
+                eprintln!("estructuras: error: {e}");
+                std::process::exit(1);
+            }
+        }
+        return;
+    }
     let mut rows = Vec::new();
     for scene in [
         "escenas/proyecto2-figura-3.5.6.txt",
@@ -356,98 +377,296 @@ fn main() {
     println!("\nEscrito en {}", out.display());
 }
 
-/// Un panel: título, décadas mínima y máxima, y el valor que dibuja.
-type Panel = (&'static str, f64, f64, fn(&Row) -> f64);
+/// Las estructuras de la gráfica: nombre, color y marca.
+const SERIES: [(&str, &str, Marker); 5] = [
+    ("fuerza bruta", "#c0392b", Marker::Circle),
+    ("octree", "#2471a3", Marker::Square),
+    ("BVH", "#1e8449", Marker::Triangle),
+    ("árbol k-d", "#7d3c98", Marker::Diamond),
+    (OBVHS, "#d68910", Marker::Ring),
+];
 
-/// Dos paneles log-log contra las primitivas: rayos por segundo y tiempo de
-/// construcción, una serie por estructura.
+/// La forma de la marca de una serie (también en la leyenda: con el color
+/// solo, cinco series no se distinguen impresas en gris).
+#[derive(Clone, Copy)]
+enum Marker {
+    Circle,
+    Square,
+    Triangle,
+    Diamond,
+    Ring,
+}
+
+impl Marker {
+    fn svg(self, x: f64, y: f64, colour: &str) -> String {
+        match self {
+            Marker::Circle => {
+                format!("<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"3.5\" fill=\"{colour}\"/>")
+            }
+            Marker::Square => format!(
+                "<rect x=\"{:.1}\" y=\"{:.1}\" width=\"7\" height=\"7\" fill=\"{colour}\"/>",
+                x - 3.5,
+                y - 3.5
+            ),
+            Marker::Triangle => format!(
+                "<polygon points=\"{:.1},{:.1} {:.1},{:.1} {:.1},{:.1}\" fill=\"{colour}\"/>",
+                x,
+                y - 4.5,
+                x - 4.5,
+                y + 3.5,
+                x + 4.5,
+                y + 3.5
+            ),
+            Marker::Diamond => format!(
+                "<polygon points=\"{:.1},{:.1} {:.1},{:.1} {:.1},{:.1} {:.1},{:.1}\" fill=\"{colour}\"/>",
+                x,
+                y - 4.5,
+                x + 4.5,
+                y,
+                x,
+                y + 4.5,
+                x - 4.5,
+                y
+            ),
+            // Hueca y más grande: se ve aunque caiga sobre la de la BVH.
+            Marker::Ring => format!(
+                "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"5.5\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"2\"/>"
+            ),
+        }
+    }
+}
+
+/// La familia de una escena: cada una es una curva aparte (no se une una
+/// escena de esferas con una malla).
+fn family(scene: &str) -> &'static str {
+    if scene.starts_with("sphereflake") {
+        "esferas"
+    } else if scene.starts_with("proyecto2") || scene.starts_with("apendice2") {
+        "tesis"
+    } else {
+        "mallas"
+    }
+}
+
+/// Un panel: título y el valor que dibuja.
+type Panel = (&'static str, fn(&Row) -> f64);
+
+/// Dos paneles log-log contra las primitivas, uno sobre otro (para una
+/// columna de 750 píxeles): rayos por segundo y tiempo de construcción. Una
+/// curva por estructura y por familia de escenas (las esferas de la
+/// *sphereflake*, continua; las mallas, a trazos; las dos escenas de la
+/// tesis, sólo marcas), con el nombre de la estructura al final de su curva
+/// de mallas; los ejes, a la medida de los datos.
 fn svg(rows: &[Row]) -> String {
-    let (w, h, pad) = (900.0, 380.0, 60.0);
-    let panel = (w - 3.0 * pad) / 2.0;
-    let series = [
-        ("fuerza bruta", "#c0392b"),
-        ("octree", "#2980b9"),
-        ("BVH", "#27ae60"),
-        ("árbol k-d", "#8e44ad"),
-        (OBVHS, "#7f8c8d"),
-    ];
-    let x_of = |n: f64| pad + (n.max(1.0).log10() / 6.5) * panel;
-    let mut s = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-    );
+    let (w, ph, left, right, top) = (750.0, 300.0, 64.0, 110.0, 34.0);
+    let plot_w = w - left - right;
     let panels: [Panel; 2] = [
-        ("M rayos/s (un hilo)", -4.0, 2.0, |r| r.mrays),
-        ("construcción (s)", -7.0, 1.0, |r| r.build_s),
+        ("millones de rayos primarios por segundo (un hilo)", |r| {
+            r.mrays
+        }),
+        ("tiempo de construcción (s)", |r| r.build_s),
     ];
-    for (p, (title, lo, hi, value)) in panels.iter().enumerate() {
-        let x0 = pad + p as f64 * (panel + pad);
-        let shift = x0 - pad;
-        let y_of = |v: f64| {
-            let l = v.max(10f64.powf(*lo)).log10();
-            h - pad - (l - lo) / (hi - lo) * (h - 2.0 * pad)
+    let legend_h = 64.0;
+    let h = 2.0 * (ph + top) + legend_h + 20.0;
+    let max_n = rows
+        .iter()
+        .map(|r| r.primitives)
+        .max()
+        .unwrap_or(10)
+        .max(10) as f64;
+    let x_hi = max_n.log10().ceil();
+    let x_of = |n: f64| left + (n.max(1.0).log10() / x_hi) * plot_w;
+    let mut s = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"sans-serif\" font-size=\"13\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+    );
+    for (p, (title, value)) in panels.iter().enumerate() {
+        let y0 = p as f64 * (ph + top) + top;
+        let plot_h = ph - 40.0;
+        // Sólo los valores medidos (la fuerza bruta no tiene construcción).
+        let values: Vec<f64> = rows
+            .iter()
+            .filter(|r| p == 0 || r.structure != "fuerza bruta")
+            .map(value)
+            .filter(|v| *v > 0.0)
+            .collect();
+        let lo = values
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min)
+            .log10()
+            .floor();
+        let hi = values.iter().copied().fold(0.0, f64::max).log10().ceil();
+        let (lo, hi) = if lo.is_finite() && hi > lo {
+            (lo, hi)
+        } else {
+            (-1.0, 1.0)
         };
+        let y_of = |v: f64| y0 + plot_h - (v.log10() - lo) / (hi - lo) * plot_h;
         let _ = writeln!(
             s,
-            "<rect x=\"{x0}\" y=\"{pad}\" width=\"{panel}\" height=\"{}\" fill=\"none\" stroke=\"#999\"/>\n<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{title}</text>",
-            h - 2.0 * pad,
-            x0 + panel / 2.0,
-            pad - 10.0
+            "<text x=\"{left}\" y=\"{}\" font-weight=\"bold\">{title}</text>\n<rect x=\"{left}\" y=\"{y0}\" width=\"{plot_w}\" height=\"{plot_h}\" fill=\"none\" stroke=\"#999\"/>",
+            y0 - 10.0
         );
-        for e in (*lo as i32)..=(*hi as i32) {
+        for e in (lo as i32)..=(hi as i32) {
             let y = y_of(10f64.powi(e));
+            let label = match e {
+                0 => "1".to_string(),
+                1 => "10".to_string(),
+                -1 => "0.1".to_string(),
+                -2 => "0.01".to_string(),
+                2 => "100".to_string(),
+                _ => format!("1e{e}"),
+            };
             let _ = writeln!(
                 s,
-                "<line x1=\"{x0}\" x2=\"{}\" y1=\"{y}\" y2=\"{y}\" stroke=\"#eee\"/><text x=\"{}\" y=\"{}\" text-anchor=\"end\">1e{e}</text>",
-                x0 + panel,
-                x0 - 4.0,
+                "<line x1=\"{left}\" x2=\"{}\" y1=\"{y:.1}\" y2=\"{y:.1}\" stroke=\"#e5e5e5\"/><text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{label}</text>",
+                left + plot_w,
+                left - 6.0,
                 y + 4.0
             );
         }
-        for e in 0..=6 {
-            let x = x_of(10f64.powi(e)) + shift;
+        for e in 0..=(x_hi as i32) {
+            let x = x_of(10f64.powi(e));
+            let label = match e {
+                0 => "1".to_string(),
+                1 => "10".to_string(),
+                2 => "100".to_string(),
+                _ => format!("10^{e}")
+                    .replace("10^3", "1 000")
+                    .replace("10^4", "10 000"),
+            };
+            let label = match e {
+                5 => "100 000".to_string(),
+                6 => "1 000 000".to_string(),
+                _ => label,
+            };
             let _ = writeln!(
                 s,
-                "<text x=\"{x}\" y=\"{}\" text-anchor=\"middle\">1e{e}</text>",
-                h - pad + 16.0
+                "<line x1=\"{x:.1}\" x2=\"{x:.1}\" y1=\"{y0}\" y2=\"{}\" stroke=\"#e5e5e5\"/><text x=\"{x:.1}\" y=\"{}\" text-anchor=\"middle\">{label}</text>",
+                y0 + plot_h,
+                y0 + plot_h + 16.0
             );
         }
         let _ = writeln!(
             s,
-            "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">primitivas</text>",
-            x0 + panel / 2.0,
-            h - pad + 34.0
+            "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">primitivas (esferas o triángulos)</text>",
+            left + plot_w / 2.0,
+            y0 + plot_h + 33.0
         );
-        for (name, colour) in series {
-            let mut pts: Vec<(f64, f64)> = rows
-                .iter()
-                .filter(|r| r.structure == name)
-                .map(|r| (x_of(r.primitives as f64) + shift, y_of(value(r))))
-                .collect();
-            pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-            let line: Vec<String> = pts.iter().map(|(x, y)| format!("{x:.1},{y:.1}")).collect();
-            let _ = writeln!(
-                s,
-                "<polyline points=\"{}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"1.5\"/>",
-                line.join(" ")
-            );
-            for (x, y) in pts {
-                let _ = writeln!(
-                    s,
-                    "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"3\" fill=\"{colour}\"/>"
-                );
+        // obvhs al final: encima de la BVH. La fuerza bruta no construye
+        // nada: no va en el panel de construcción.
+        let mut labels: Vec<(f64, f64, &str, &str)> = Vec::new();
+        for (name, colour, marker) in SERIES {
+            if p == 1 && name == "fuerza bruta" {
+                continue;
+            }
+            let mut last_mesh: Option<(f64, f64)> = None;
+            for fam in ["tesis", "esferas", "mallas"] {
+                let mut pts: Vec<(f64, f64)> = rows
+                    .iter()
+                    .filter(|r| r.structure == name && family(&r.scene) == fam && value(r) > 0.0)
+                    .map(|r| (x_of(r.primitives as f64), y_of(value(r))))
+                    .collect();
+                pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+                if fam != "tesis" && pts.len() > 1 {
+                    let line: Vec<String> =
+                        pts.iter().map(|(x, y)| format!("{x:.1},{y:.1}")).collect();
+                    let dash = if fam == "mallas" {
+                        " stroke-dasharray=\"6 3\""
+                    } else {
+                        ""
+                    };
+                    let _ = writeln!(
+                        s,
+                        "<polyline points=\"{}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"1.8\"{dash}/>",
+                        line.join(" ")
+                    );
+                }
+                for &(x, y) in &pts {
+                    s.push_str(&marker.svg(x, y, colour));
+                    s.push('\n');
+                }
+                if fam == "mallas" {
+                    last_mesh = pts.last().copied();
+                }
+            }
+            // El nombre, a la derecha del último punto de su curva de mallas.
+            if let Some((x, y)) = last_mesh {
+                labels.push((
+                    x,
+                    y + 4.0,
+                    if name == OBVHS { "obvhs" } else { name },
+                    colour,
+                ));
             }
         }
+        // Los nombres, separados al menos una línea de texto entre sí.
+        labels.sort_by(|a, b| a.1.total_cmp(&b.1));
+        let mut previous = f64::NEG_INFINITY;
+        for (x, y, name, colour) in labels {
+            let y = y.max(previous + 14.0);
+            previous = y;
+            let _ = writeln!(
+                s,
+                "<text x=\"{:.1}\" y=\"{y:.1}\" fill=\"{colour}\" font-size=\"12\">{name}</text>",
+                x + 9.0
+            );
+        }
     }
-    for (k, (name, colour)) in series.iter().enumerate() {
-        let x = pad + k as f64 * 150.0;
+    // La leyenda: la marca de cada estructura y el trazo de cada familia.
+    let ly = 2.0 * (ph + top) + 10.0;
+    for (k, (name, colour, marker)) in SERIES.iter().enumerate() {
+        let x = left + k as f64 * 130.0;
+        s.push_str(&marker.svg(x + 6.0, ly + 6.0, colour));
         let _ = writeln!(
             s,
-            "<rect x=\"{x}\" y=\"{}\" width=\"12\" height=\"12\" fill=\"{colour}\"/><text x=\"{}\" y=\"{}\">{name}</text>",
-            h - 18.0,
+            "\n<text x=\"{}\" y=\"{}\">{name}</text>",
             x + 16.0,
-            h - 8.0
+            ly + 11.0
         );
     }
+    let ly = ly + 26.0;
+    let _ = writeln!(
+        s,
+        "<line x1=\"{left}\" x2=\"{}\" y1=\"{ly}\" y2=\"{ly}\" stroke=\"#444\" stroke-width=\"1.8\"/><text x=\"{}\" y=\"{}\">sphereflake (esferas)</text>\n<line x1=\"{}\" x2=\"{}\" y1=\"{ly}\" y2=\"{ly}\" stroke=\"#444\" stroke-width=\"1.8\" stroke-dasharray=\"6 3\"/><text x=\"{}\" y=\"{}\">mallas (triángulos)</text>\n<text x=\"{}\" y=\"{}\">marcas sueltas en 4: las dos escenas de la tesis</text>",
+        left + 28.0,
+        left + 34.0,
+        ly + 4.0,
+        left + 200.0,
+        left + 228.0,
+        left + 234.0,
+        ly + 4.0,
+        left + 380.0,
+        ly + 4.0
+    );
     s.push_str("</svg>\n");
     s
+}
+
+/// Las filas de un `datos.csv` ya escrito, para volver a dibujar la gráfica
+/// sin medir (`--desde-csv`).
+fn rows_from_csv(text: &str) -> Result<Vec<Row>, String> {
+    let mut rows = Vec::new();
+    for (k, line) in text.lines().enumerate().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        let bad = || format!("datos.csv:{}: se esperaban 6 campos: {line}", k + 1);
+        let [scene, n, structure, build, memory, mrays] = f.as_slice() else {
+            return Err(bad());
+        };
+        let structure = SERIES
+            .iter()
+            .map(|(name, ..)| *name)
+            .find(|name| name == structure)
+            .ok_or_else(|| format!("datos.csv:{}: estructura desconocida «{structure}»", k + 1))?;
+        let num = |v: &str| v.parse::<f64>().map_err(|_| bad());
+        rows.push(Row {
+            scene: scene.to_string(),
+            primitives: n.parse().map_err(|_| bad())?,
+            structure,
+            build_s: num(build)?,
+            memory_mb: num(memory)?,
+            mrays: num(mrays)?,
+        });
+    }
+    Ok(rows)
 }
