@@ -7,7 +7,7 @@ mod triangle;
 mod world;
 
 pub use mesh::{Mesh, bounds, face_normal, vertex_normals};
-pub use obj::{ObjError, Placement, load_obj};
+pub use obj::{LoadedMesh, MAX_OBJ_BYTES, MAX_TEXCOORD, ObjError, Placement, load_obj, read_obj};
 pub use scene::Scene;
 pub use triangle::{Triangle, TriangleHit, watertight};
 pub use world::MeshWorld;

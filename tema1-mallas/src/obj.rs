@@ -3,7 +3,8 @@
 
 use std::path::Path;
 
-use tema3_paralelo::{Vector3, describe_io_error};
+use tema3_paralelo::files::{check_regular, read_limited, shown_path};
+use tema3_paralelo::{BYTES_PER_TRIANGLE, BYTES_PER_VERTEX, Vector3, quote, reserve};
 
 use crate::Mesh;
 
@@ -52,33 +53,77 @@ impl Placement {
 /// la línea.
 pub type ObjError = String;
 
+/// Lo más que se lee de un OBJ: 2 GiB (el dragón completo de Stanford
+/// mide unos 60 MB). Antes de llegar a ese tope, manda `--memoria`.
+pub const MAX_OBJ_BYTES: u64 = 2 << 30;
+
+/// Lo más que puede medir, en valor absoluto, una coordenada de textura
+/// `vt`: más allá, `u · escala · ancho` de una imagen deja de caber en los
+/// enteros con que se cuentan los texels, y el color sale sin sentido.
+pub const MAX_TEXCOORD: f64 = 1e6;
+
+/// Una malla leída y, si se omitieron caras sin área, el aviso que lo dice
+/// (uno por archivo, con la cuenta).
+#[derive(Debug, Clone)]
+pub struct LoadedMesh {
+    /// La malla, sin caras sin área.
+    pub mesh: Mesh,
+    /// El aviso, si se omitió alguna cara.
+    pub warning: Option<String>,
+}
+
 /// Lee el OBJ `path` como una malla del material `material`, colocada por
 /// `placement`. Con `smooth`, y si el archivo no trae normales (`vn`), las
-/// de los vértices se calculan con el «plano promedio».
-///
-/// Antes de dárselo a `tobj`, una pasada propia revisa lo que `tobj` no
-/// localiza: que cada coordenada sea un número finito y que cada índice de
-/// una cara exista, con la línea del OBJ en el mensaje.
+/// de los vértices se calculan con el «plano promedio». Como
+/// [`read_obj`], sin el aviso de las caras omitidas.
 pub fn load_obj(
     path: &Path,
     material: usize,
     placement: &Placement,
     smooth: bool,
 ) -> Result<Mesh, ObjError> {
-    let name = path.display();
-    if path.is_dir() {
-        return Err(format!("{name}: es una carpeta, no un archivo OBJ"));
-    }
-    let bytes = std::fs::read(path).map_err(|e| {
-        format!(
-            "{name}: no se pudo leer la malla: {}",
-            describe_io_error(&e)
-        )
-    })?;
+    read_obj(path, material, placement, smooth).map(|loaded| loaded.mesh)
+}
+
+/// Lee el OBJ `path` como [`load_obj`], y dice en un aviso cuántas caras
+/// sin área (vértices repetidos o los tres en línea) se omitieron: no se
+/// ven, y su normal no existe.
+///
+/// El archivo se lee sólo si es un archivo normal (una FIFO o un
+/// dispositivo se rechazan sin abrirlos) y cabe en el presupuesto de
+/// memoria (ver [`tema3_paralelo::reserve`]): primero por su tamaño, luego
+/// por los vértices y triángulos contados. Antes de dárselo a `tobj`, una
+/// pasada propia revisa lo que `tobj` no localiza: que cada coordenada sea
+/// un número finito y que cada índice de una cara exista, con la línea del
+/// OBJ en el mensaje. Las coordenadas se leen en `f64`, como las líneas
+/// `triangle` de la escena.
+pub fn read_obj(
+    path: &Path,
+    material: usize,
+    placement: &Placement,
+    smooth: bool,
+) -> Result<LoadedMesh, ObjError> {
+    let name = shown_path(path);
+    let size = check_regular(path, "la malla")?;
+    reserve(size, &format!("el texto de la malla {name} ({size} bytes)"))?;
+    let bytes = read_limited(path, "la malla", MAX_OBJ_BYTES)?;
     let text = String::from_utf8(bytes).map_err(|_| {
         format!("{name}: no es un archivo de texto; una malla se da como OBJ de Wavefront (líneas «v x y z» y «f a b c»)")
     })?;
-    check_obj(&text, &name.to_string())?;
+    // Una marca BOM de UTF-8 al principio no es parte de la primera línea.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
+    let counts = check_obj(text, &name)?;
+    let vertices = counts.vertices.min(3 * counts.triangles);
+    let bytes = vertices
+        .saturating_mul(BYTES_PER_VERTEX)
+        .saturating_add(counts.triangles.saturating_mul(BYTES_PER_TRIANGLE));
+    reserve(
+        bytes,
+        &format!(
+            "la malla {name} ({} triángulos, {} vértices)",
+            counts.triangles, counts.vertices
+        ),
+    )?;
     let options = tobj::LoadOptions {
         triangulate: true,
         single_index: true,
@@ -88,7 +133,12 @@ pub fn load_obj(
     let (models, _) = tobj::load_obj_buf(&mut text.as_bytes(), &options, |_| {
         Err(tobj::LoadError::OpenFileFailed)
     })
-    .map_err(|e| format!("{name}: no se pudo leer el OBJ ({e})"))?;
+    .map_err(|e| {
+        format!(
+            "{name}: no se pudo leer el OBJ: {}",
+            describe_tobj_error(&e)
+        )
+    })?;
     let mut positions = Vec::new();
     let mut normals = Vec::new();
     let mut texcoords = Vec::new();
@@ -96,24 +146,18 @@ pub fn load_obj(
     for model in &models {
         let m = &model.mesh;
         let offset = positions.len() as u32;
-        positions.extend(m.positions.chunks_exact(3).map(|p| {
-            placement.apply(Vector3::new(
-                f64::from(p[0]),
-                f64::from(p[1]),
-                f64::from(p[2]),
-            ))
-        }));
+        positions.extend(
+            m.positions
+                .chunks_exact(3)
+                .map(|p| placement.apply(Vector3::new(p[0], p[1], p[2]))),
+        );
         normals.extend(m.normals.chunks_exact(3).map(|n| {
-            let n = Vector3::new(f64::from(n[0]), f64::from(n[1]), f64::from(n[2]));
+            let n = Vector3::new(n[0], n[1], n[2]);
             placement.rotate(n).try_normalize().unwrap_or(Vector3::ZERO)
         }));
         // En un OBJ, `v` crece hacia arriba de la imagen; en una textura del
         // cuaderno, la fila 0 es la de arriba (`v = 0`): se invierte.
-        texcoords.extend(
-            m.texcoords
-                .chunks_exact(2)
-                .map(|t| [f64::from(t[0]), 1.0 - f64::from(t[1])]),
-        );
+        texcoords.extend(m.texcoords.chunks_exact(2).map(|t| [t[0], 1.0 - t[1]]));
         triangles.extend(
             m.indices
                 .chunks_exact(3)
@@ -123,6 +167,20 @@ pub fn load_obj(
     if triangles.is_empty() {
         return Err(format!("{name}: la malla no tiene ningún triángulo"));
     }
+    // Las caras sin área no se ven: se omiten, con un solo aviso.
+    let total = triangles.len();
+    triangles.retain(|t: &[u32; 3]| has_area(t.map(|i| positions[i as usize])));
+    let dropped = total - triangles.len();
+    if triangles.is_empty() {
+        return Err(format!(
+            "{name}: ninguna de sus {total} caras tiene área (en cada una hay vértices repetidos o los tres están en línea): la malla no se vería"
+        ));
+    }
+    let warning = (dropped > 0).then(|| {
+        format!(
+            "{name}: se omiten {dropped} de sus {total} triángulos, que no tienen área (vértices repetidos o los tres en línea) y no se verían"
+        )
+    });
     // Las normales y coordenadas de textura sólo valen si las tienen todos.
     if normals.len() != positions.len() {
         normals.clear();
@@ -135,19 +193,71 @@ pub fn load_obj(
         mesh.smooth();
     }
     if !(mesh.bounds.0.is_finite() && mesh.bounds.1.is_finite()) {
-        return Err(format!(
-            "{name}: colocada en la escena, la malla tiene coordenadas que no son números finitos; revisa scale y translate"
-        ));
+        let placed = *placement != Placement::default();
+        return Err(if placed {
+            format!(
+                "{name}: colocada en la escena, la malla tiene coordenadas que no son números finitos; revisa scale y translate"
+            )
+        } else {
+            format!("{name}: la malla tiene coordenadas que no son números finitos")
+        });
     }
-    Ok(mesh)
+    Ok(LoadedMesh { mesh, warning })
+}
+
+/// Si el triángulo `[a, b, c]` tiene área: su producto cruz no es cero
+/// frente al tamaño de sus lados (con vértices distintos en línea, el
+/// seno del ángulo entre los lados es cero, o casi: menos de 1e-12).
+fn has_area([a, b, c]: [Vector3; 3]) -> bool {
+    let (e1, e2) = (b - a, c - a);
+    let area = e1.cross(e2).module();
+    area > 1e-12 * e1.module() * e2.module() && area > 0.0
+}
+
+/// Un error de `tobj`, en español. La pasada propia ([`check_obj`]) ya
+/// localiza casi todos con su línea; los que quedan son de `tobj`.
+fn describe_tobj_error(e: &tobj::LoadError) -> &'static str {
+    use tobj::LoadError as E;
+    match e {
+        E::PositionParseError => "un vértice «v» no se pudo leer",
+        E::ColorParseError => {
+            "un vértice «v» lleva color, pero no los tres números R G B (o lleva de más)"
+        }
+        E::NormalParseError => "una normal «vn» no se pudo leer",
+        E::TexcoordParseError => "una coordenada de textura «vt» no se pudo leer",
+        E::FaceParseError | E::InvalidPolygon => "una cara «f» no se pudo leer",
+        E::FaceVertexOutOfBounds => "una cara «f» usa un vértice que no existe",
+        E::FaceTexCoordOutOfBounds => "una cara «f» usa una coordenada de textura que no existe",
+        E::FaceNormalOutOfBounds => "una cara «f» usa una normal que no existe",
+        E::FaceColorOutOfBounds => {
+            "una cara «f» usa un vértice sin color, y otros vértices sí lo llevan: o todos los «v» llevan color R G B, o ninguno"
+        }
+        E::ScalingByZeroError => "un vértice «v» lleva un cuarto valor w igual a cero",
+        E::MaterialParseError => "una línea de materiales («mtllib» o «usemtl») no se pudo leer",
+        E::InvalidObjectName => "el nombre de un objeto («o» o «g») no es válido",
+        E::UnrecognizedCharacter => "hay un carácter que no se reconoce",
+        _ => "el archivo no es un OBJ que se pueda leer",
+    }
+}
+
+/// Lo que cuenta la pasada que localiza los errores.
+struct Counts {
+    /// Líneas `v`.
+    vertices: u64,
+    /// Triángulos que salen de las caras (una de `k` vértices da `k − 2`).
+    triangles: u64,
 }
 
 /// La pasada que localiza los errores: cada `v`, `vt` y `vn` con números
 /// finitos, cada índice de una cara `f` dentro de lo ya definido (los
-/// negativos cuentan desde el último), al menos un vértice y una cara.
-fn check_obj(text: &str, name: &str) -> Result<(), ObjError> {
+/// negativos cuentan desde el último), al menos un vértice y una cara. Las
+/// `vt` miden a lo más [`MAX_TEXCOORD`]; un vértice lleva 3 números, o 6
+/// si lleva color (`tobj` no acepta otra cosa).
+fn check_obj(text: &str, name: &str) -> Result<Counts, ObjError> {
     let mut counts = [0usize; 3]; // v, vt, vn
     let mut faces = 0;
+    let mut triangles = 0u64;
+    let mut coloured: Option<(bool, usize)> = None;
     for (i, line) in text.lines().enumerate() {
         let at = |what: String| format!("{name}:{}: {what}", i + 1);
         let mut words = line.split_whitespace();
@@ -165,13 +275,33 @@ fn check_obj(text: &str, name: &str) -> Result<(), ObjError> {
             }
             for value in values.iter().take(3) {
                 match value.parse::<f64>() {
+                    Ok(x) if k == 1 && x.abs() > MAX_TEXCOORD => {
+                        return Err(at(format!(
+                            "{what} tiene un valor de más de {MAX_TEXCOORD:e} en valor absoluto: {}; las coordenadas de textura suelen ir de 0 a 1",
+                            quote(value)
+                        )));
+                    }
                     Ok(x) if x.is_finite() => {}
                     _ => {
                         return Err(at(format!(
                             "{what} tiene un valor que no es un número finito: {}",
-                            tema3_paralelo::quote(value)
+                            quote(value)
                         )));
                     }
+                }
+            }
+            if k == 0 {
+                let has_colour = values.len() >= 6;
+                match coloured {
+                    None => coloured = Some((has_colour, i + 1)),
+                    Some((c, first)) if c != has_colour => {
+                        return Err(at(format!(
+                            "este vértice {} color y el de la línea {first} {}: o todos los «v» llevan color R G B, o ninguno",
+                            if has_colour { "lleva" } else { "no lleva" },
+                            if c { "sí" } else { "no" }
+                        )));
+                    }
+                    Some(_) => {}
                 }
             }
             counts[k] += 1;
@@ -180,6 +310,7 @@ fn check_obj(text: &str, name: &str) -> Result<(), ObjError> {
             if refs.len() < 3 {
                 return Err(at("una cara «f» lleva al menos tres vértices".to_string()));
             }
+            triangles += refs.len() as u64 - 2;
             for r in refs {
                 for (k, index) in r.split('/').enumerate().take(3) {
                     if index.is_empty() && k > 0 {
@@ -201,7 +332,10 @@ fn check_obj(text: &str, name: &str) -> Result<(), ObjError> {
             "{name}: la malla está vacía: no tiene ninguna cara (líneas «f a b c»)"
         ));
     }
-    Ok(())
+    Ok(Counts {
+        vertices: counts[0] as u64,
+        triangles,
+    })
 }
 
 /// Revisa un índice de una cara: `kind` 0 vértice, 1 textura, 2 normal;
@@ -212,7 +346,7 @@ fn check_index(text: &str, count: usize, kind: usize) -> Result<(), String> {
         return Err(format!(
             "el índice de {} {} no es un número entero",
             &what[3..],
-            tema3_paralelo::quote(text)
+            quote(text)
         ));
     };
     let count = count as i64;

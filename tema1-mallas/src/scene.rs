@@ -6,7 +6,7 @@ use tema3_paralelo::{
     Line, Location, SceneError, SceneExtension, Warning, extends_scene, missing_material, quote,
 };
 
-use crate::{Mesh, Placement, Triangle, load_obj};
+use crate::{Mesh, Placement, Triangle, read_obj};
 
 const SYNTAX_TRIANGLE: &str = "triangle MATERIAL X0 Y0 Z0 X1 Y1 Z1 X2 Y2 Z2";
 const SYNTAX_MESH: &str =
@@ -91,9 +91,10 @@ impl Scene {
             }
             "mesh" => {
                 let (material, file, placement, smooth) = mesh_line(line)?;
-                let mesh = load_obj(&file, material, &placement, smooth)
+                let loaded = read_obj(&file, material, &placement, smooth)
                     .map_err(|why| line.error_at(1, why))?;
-                self.meshes.push(mesh);
+                warnings.extend(loaded.warning.map(|w| line.warning(w)));
+                self.meshes.push(loaded.mesh);
             }
             _ => return Ok(false),
         }

@@ -3,9 +3,10 @@
 use std::path::Path;
 use std::sync::Arc;
 
+use tema1_mallas::files::{check_regular, describe_io, read_limited, shown_path};
 use tema1_mallas::{
-    Color, Line, Location, Object3D, SceneError, SceneExtension, Warning, closest_word,
-    describe_io_error, extends_scene, magnitude_bound, missing_material, quote,
+    BYTES_PER_TEXEL, Color, Line, Location, Object3D, SceneError, SceneExtension, Warning,
+    closest_word, extends_scene, magnitude_bound, missing_material, quote, reserve,
 };
 
 use crate::{Filter, Level, MipMap, Texture, Wrap};
@@ -17,6 +18,9 @@ pub const MAX_TEXELS: u64 = 1 << 22;
 const SYNTAX: &str = "texture MATERIAL image ARCHIVO [filter NOMBRE] [wrap repeat|clamp|mirror] [scale SU SV]\n  o: texture MATERIAL checker|bricks|marble R1 G1 B1 R2 G2 B2 [scale SU SV]";
 const KINDS: &[&str] = &["image", "checker", "bricks", "marble"];
 const WRAPS: &[&str] = &["repeat", "clamp", "mirror"];
+/// La escala más grande de una textura, en repeticiones por unidad de
+/// `(u, v)` (o de longitud, en el mármol).
+pub const MAX_TEXTURE_SCALE: f64 = 1e6;
 /// El filtro por omisión, el que justifica la gráfica de la página
 /// «Texturas: error contra tiempo».
 pub const DEFAULT_FILTER: Filter = Filter::LinearMipmapLinear;
@@ -199,8 +203,18 @@ impl Options {
         self.scale = [1.0, 1.0];
         let args = line.args();
         let mut i = from;
+        let mut seen: Vec<&str> = Vec::new();
         while i < args.len() {
             let option = args[i].text;
+            // La regla de todas las opciones (las de `mesh` también): cada
+            // una a lo más una vez, su nombre en minúsculas; los nombres de
+            // filtro y de modo de borde, en mayúsculas o minúsculas.
+            if seen.contains(&option) {
+                return Err(
+                    line.error_at(i, format!("la opción «{option}» ya apareció en esta línea"))
+                );
+            }
+            seen.push(option);
             let value = |k: usize| {
                 args.get(i + k).map(|t| t.text).ok_or_else(|| {
                     line.error_at(
@@ -233,7 +247,7 @@ impl Options {
                 }
                 "wrap" if image => {
                     let name = value(1)?;
-                    self.wrap = Some(match name {
+                    self.wrap = Some(match name.to_ascii_lowercase().as_str() {
                         "repeat" => Wrap::Repeat,
                         "clamp" => Wrap::Clamp,
                         "mirror" => Wrap::Mirror,
@@ -265,6 +279,14 @@ impl Options {
                                 ),
                             ));
                         }
+                        if s > MAX_TEXTURE_SCALE {
+                            return Err(line.error_at(
+                                k,
+                                format!(
+                                    "la escala de una textura va hasta {MAX_TEXTURE_SCALE:e} repeticiones por unidad, se encontró {s:e}: más allá, u · escala deja de ser un número con sentido y el color sale NaN"
+                                ),
+                            ));
+                        }
                     }
                     self.scale = [su, sv];
                     i += 2 + usize::from(two);
@@ -276,10 +298,16 @@ impl Options {
                     ));
                 }
                 other => {
+                    let lower = other.to_ascii_lowercase();
+                    let hint = if ["filter", "wrap", "scale"].contains(&lower.as_str()) {
+                        format!(" (las opciones se escriben en minúsculas: «{lower}»)")
+                    } else {
+                        String::new()
+                    };
                     return Err(line.error_at(
                         i,
                         format!(
-                            "opción desconocida {} de «texture»; la forma es: {SYNTAX}",
+                            "opción desconocida {}{hint} de «texture»; la forma es: {SYNTAX}",
                             quote(other)
                         ),
                     ));
@@ -290,34 +318,59 @@ impl Options {
     }
 }
 
+/// Lo más que se lee de una imagen de textura: 256 MiB (una de 2048×2048
+/// sin comprimir mide 12 MiB).
+pub const MAX_IMAGE_BYTES: u64 = 256 << 20;
+
+/// Lo más que crece un bloque comprimido con deflate (zlib): 1032 veces.
+/// Con eso se acota, antes de decodificar, la memoria de los fragmentos
+/// comprimidos de un PNG (iCCP, zTXt, iTXt).
+const DEFLATE_RATIO: u64 = 1032;
+
 /// Lee una imagen PNG o JPEG como el nivel 0 de una textura: cada canal de
 /// 8 bits, dividido entre 255, tal como está guardado (sin decodificar sRGB:
 /// el programa escribe sus imágenes igual, así que la textura se ve como en
-/// el archivo). El tamaño se revisa antes de decodificar.
+/// el archivo).
+///
+/// Antes de decodificar se revisa todo lo que puede hacerla grande o
+/// engañosa: que es un archivo normal (una FIFO se rechaza sin abrirla),
+/// su tamaño, el alto y el ancho de la cabecera ([`MAX_TEXELS`]) y la
+/// memoria que pedirían la imagen, su cadena de mipmaps y los fragmentos
+/// comprimidos de un PNG, contra el presupuesto de `--memoria`
+/// ([`tema1_mallas::reserve`]). Un JPEG cortado (sin su marca final) es un
+/// error, no media textura.
 pub fn load_image(path: &Path) -> Result<Level, String> {
-    let name = path.display();
-    let reader = image::ImageReader::open(path)
-        .map_err(|e| {
-            format!(
-                "{name}: no se pudo abrir la imagen: {}",
-                describe_io_error(&e)
-            )
-        })?
-        .with_guessed_format()
-        .map_err(|e| {
-            format!(
-                "{name}: no se pudo leer la imagen: {}",
-                describe_io_error(&e)
-            )
-        })?;
-    if reader.format().is_none() {
+    let name = shown_path(path);
+    let size = check_regular(path, "la imagen")?;
+    reserve(
+        size,
+        &format!("el archivo de la imagen {name} ({size} bytes)"),
+    )?;
+    let bytes = read_limited(path, "la imagen", MAX_IMAGE_BYTES)?;
+    let format = image::guess_format(&bytes)
+        .ok()
+        .filter(|f| matches!(f, image::ImageFormat::Png | image::ImageFormat::Jpeg));
+    let Some(format) = format else {
         return Err(format!(
             "{name}: no es una imagen que se pueda leer; las texturas son PNG o JPEG"
         ));
-    }
-    let (width, height) = reader
+    };
+    let damaged = |why: &str| format!("{name}: la imagen está dañada o incompleta ({why})");
+    let extra = match format {
+        image::ImageFormat::Png => png_compressed_bytes(&bytes).map_err(damaged)?,
+        _ => {
+            check_jpeg_complete(&bytes).map_err(damaged)?;
+            0
+        }
+    };
+    let reader = || {
+        let mut r = image::ImageReader::new(std::io::Cursor::new(&bytes));
+        r.set_format(format);
+        r
+    };
+    let (width, height) = reader()
         .into_dimensions()
-        .map_err(|e| format!("{name}: la imagen está dañada o su formato no se admite ({e}); las texturas son PNG o JPEG"))?;
+        .map_err(|e| format!("{name}: {}", describe_image_error(&e)))?;
     let texels = u64::from(width) * u64::from(height);
     if texels == 0 {
         return Err(format!(
@@ -329,11 +382,18 @@ pub fn load_image(path: &Path) -> Result<Level, String> {
             "{name}: la imagen mide {width}×{height} = {texels} texels; el máximo es {MAX_TEXELS} (2048×2048): redúcela"
         ));
     }
-    let decoded = image::ImageReader::open(path)
-        .and_then(|r| r.with_guessed_format())
-        .map_err(|e| format!("{name}: {}", describe_io_error(&e)))?
+    let needed = texels * BYTES_PER_TEXEL + extra.saturating_mul(DEFLATE_RATIO);
+    reserve(
+        needed,
+        &format!("la textura {name} ({width}×{height} texels, con sus mipmaps)"),
+    )?;
+    let mut decoder = reader();
+    let mut limits = image::Limits::default();
+    limits.max_alloc = Some(needed.max(1 << 20));
+    decoder.limits(limits);
+    let decoded = decoder
         .decode()
-        .map_err(|e| format!("{name}: no se pudo decodificar la imagen ({e})"))?
+        .map_err(|e| format!("{name}: {}", describe_image_error(&e)))?
         .to_rgb8();
     let texels = decoded.pixels().map(|p| Color::from_rgb8(p.0)).collect();
     Ok(Level {
@@ -341,4 +401,81 @@ pub fn load_image(path: &Path) -> Result<Level, String> {
         height: height as usize,
         texels,
     })
+}
+
+/// Un error del decodificador de imágenes, en español.
+fn describe_image_error(e: &image::ImageError) -> String {
+    use image::ImageError as E;
+    match e {
+        E::Limits(_) => {
+            "decodificarla pediría más memoria de la que dice su cabecera: está dañada o es una trampa".to_string()
+        }
+        E::Unsupported(_) => {
+            "su formato o alguna de sus opciones no se admite; las texturas son PNG o JPEG de 8 bits por canal".to_string()
+        }
+        E::IoError(e) => describe_io(e),
+        _ => "la imagen está dañada o incompleta".to_string(),
+    }
+}
+
+/// Recorre los fragmentos de un PNG (sin descomprimir nada) y suma los
+/// bytes de los comprimidos que el decodificador inflaría (iCCP, zTXt,
+/// iTXt); falla si la estructura está cortada.
+fn png_compressed_bytes(bytes: &[u8]) -> Result<u64, &'static str> {
+    let mut at = 8; // la firma
+    let mut compressed = 0u64;
+    while at + 8 <= bytes.len() {
+        let length = u32::from_be_bytes([bytes[at], bytes[at + 1], bytes[at + 2], bytes[at + 3]]);
+        let kind = &bytes[at + 4..at + 8];
+        if matches!(kind, b"iCCP" | b"zTXt" | b"iTXt") {
+            compressed += u64::from(length);
+        }
+        if kind == b"IEND" {
+            return Ok(compressed);
+        }
+        at = at.saturating_add(12).saturating_add(length as usize);
+    }
+    Err("el PNG está cortado: le falta su fragmento final IEND")
+}
+
+/// Revisa que un JPEG llega a su marca final (EOI): recorre los segmentos
+/// y, tras cada inicio de datos (SOS), los datos comprimidos hasta la
+/// siguiente marca. Un JPEG cortado a la mitad no la tiene.
+fn check_jpeg_complete(bytes: &[u8]) -> Result<(), &'static str> {
+    const CUT: &str = "el JPEG está cortado: le falta su marca final";
+    let mut at = 2; // SOI
+    loop {
+        // Una marca: 0xFF (quizá repetido) y su tipo.
+        while bytes.get(at) == Some(&0xFF) && bytes.get(at + 1) == Some(&0xFF) {
+            at += 1;
+        }
+        if bytes.get(at) != Some(&0xFF) {
+            return Err(CUT);
+        }
+        let Some(&marker) = bytes.get(at + 1) else {
+            return Err(CUT);
+        };
+        at += 2;
+        match marker {
+            0xD9 => return Ok(()),
+            0x01 | 0xD0..=0xD7 => continue,
+            _ => {}
+        }
+        let (Some(&hi), Some(&lo)) = (bytes.get(at), bytes.get(at + 1)) else {
+            return Err(CUT);
+        };
+        at += usize::from(u16::from_be_bytes([hi, lo]));
+        if marker == 0xDA {
+            // Los datos comprimidos: un 0xFF va seguido de 0x00 (relleno)
+            // o de una marca de reinicio, salvo la marca que los termina.
+            loop {
+                match bytes.get(at..at + 2) {
+                    None => return Err(CUT),
+                    Some([0xFF, 0x00 | 0xD0..=0xD7]) => at += 2,
+                    Some([0xFF, _]) => break,
+                    Some(_) => at += 1,
+                }
+            }
+        }
+    }
 }

@@ -50,6 +50,91 @@ pub fn check_memory(scene_bytes: u64, pixels: u64, limit_mib: u64) -> Result<u64
     ))
 }
 
+thread_local! {
+    /// El presupuesto de memoria del render en curso (en este hilo, el que
+    /// lee la escena): `(límite, reservado, empezado)`, en bytes. Sin
+    /// [`start_budget`], cada reserva se compara sola con el límite por
+    /// omisión y no se acumula (un programa que lee muchas escenas).
+    static BUDGET: Cell<(u64, u64, bool)> = const { Cell::new((DEFAULT_MEMORY_MIB << 20, 0, false)) };
+}
+
+/// Bytes por texel de una textura: la imagen decodificada (hasta 8, con
+/// 16 bits por canal y alfa), la de 8 bits RGB (3), los colores en `f64`
+/// (24) y su cadena de mipmaps (un tercio más, 8), redondeado.
+pub const BYTES_PER_TEXEL: u64 = 48;
+/// Bytes por triángulo de una malla: sus índices en `tobj` y en la malla
+/// (24), su normal de cara (24) y la estructura de datos que se arma sobre
+/// él (cajas, centroides, nodos y orden de una BVH: unos 200).
+pub const BYTES_PER_TRIANGLE: u64 = 256;
+/// Bytes por vértice de una malla: posición, normal y coordenadas de
+/// textura en `tobj` y en la malla (128), y la tabla que une índices (32).
+pub const BYTES_PER_VERTEX: u64 = 160;
+
+/// Empieza el presupuesto de memoria de un render: `limit_mib` MiB, nada
+/// reservado. Lo que lee la escena (el texto, las mallas, las texturas) y
+/// la imagen se reservan con [`reserve`] antes de ocupar la memoria.
+pub fn start_budget(limit_mib: u64) {
+    BUDGET.with(|b| b.set((limit_mib.saturating_mul(1 << 20), 0, true)));
+}
+
+/// Lo reservado hasta ahora en el presupuesto, en bytes.
+pub fn reserved() -> u64 {
+    BUDGET.with(|b| b.get().1)
+}
+
+/// Termina el presupuesto que empezó [`start_budget`].
+pub fn end_budget() {
+    BUDGET.with(|b| b.set((DEFAULT_MEMORY_MIB << 20, 0, false)));
+}
+
+/// Reserva `bytes` para `what` («la malla «x.obj» (10000000 triángulos)»),
+/// o explica en español que no caben: qué es grande, cuánto pide, el
+/// límite y el `--memoria` con el que cabría.
+pub fn reserve(bytes: u64, what: &str) -> Result<(), String> {
+    BUDGET.with(|b| {
+        let (limit, used, started) = b.get();
+        let total = used.saturating_add(bytes);
+        if total <= limit {
+            if started {
+                b.set((limit, total, true));
+            }
+            return Ok(());
+        }
+        let mib = |b: u64| b.div_ceil(1 << 20);
+        Err(format!(
+            "{what} necesitaría unos {} MiB de memoria; con los {} MiB ya reservados pasa del límite de {} MiB: súbelo con --memoria {} (o más) si la máquina los tiene",
+            mib(bytes),
+            mib(used),
+            limit >> 20,
+            mib(total).div_ceil(64) * 64
+        ))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn el_presupuesto_acumula_y_dice_con_que_memoria_cabria() {
+        start_budget(64);
+        assert!(reserve(40 << 20, "la malla «a.obj»").is_ok());
+        let e = reserve(40 << 20, "la textura «b.png»").unwrap_err();
+        assert!(
+            e.starts_with("la textura «b.png» necesitaría unos 40 MiB"),
+            "{e}"
+        );
+        assert!(e.contains("con los 40 MiB ya reservados"), "{e}");
+        assert!(e.contains("--memoria 128"), "{e}");
+        assert_eq!(reserved(), 40 << 20);
+        end_budget();
+        // Sin presupuesto empezado, nada se acumula.
+        assert!(reserve(1000 << 20, "x").is_ok());
+        assert!(reserve(1000 << 20, "x").is_ok());
+        assert!(reserve(2000 << 20, "x").is_err());
+    }
+}
+
 /// Lo que estima la prueba piloto sobre el trabajo de un render.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WorkEstimate {
