@@ -58,13 +58,27 @@ const LATER: &[(&str, &str)] = &[
 
 impl<'a> Line<'a> {
     /// Parte una línea en palabras; `None` si está vacía o es un comentario.
-    /// Un `#` empieza un comentario que llega al final de la línea.
+    /// Un `#` empieza un comentario que llega al final de la línea. Entre
+    /// comillas (`"mi malla.obj"`) va una sola palabra, con espacios o `#`:
+    /// el nombre de un archivo.
     pub fn split(file: &'a str, number: usize, text: &'a str) -> Option<Line<'a>> {
         let mut tokens = Vec::new();
         let mut start: Option<(usize, usize)> = None; // (byte, column)
         let mut column = 0;
+        let mut quoted_end = 0; // el byte tras unas comillas de cierre
         for (byte, ch) in text.char_indices() {
             column += 1;
+            if byte < quoted_end {
+                continue;
+            }
+            if let Some(end) = quoted(text, byte, start.is_none()) {
+                tokens.push(Token {
+                    text: &text[byte + 1..end],
+                    column,
+                });
+                quoted_end = end + 1;
+                continue;
+            }
             if ch == '#' {
                 // Un comentario, también pegado a un valor: `480#ancho`.
                 if let Some((b, c)) = start.take() {
@@ -278,6 +292,16 @@ impl<'a> Line<'a> {
             self.error_at(i, message)
         })
     }
+}
+
+/// Si en el byte `at` de `text` empieza una palabra entre comillas (al
+/// principio de una palabra, y con sus comillas de cierre), el byte de las
+/// comillas de cierre.
+fn quoted(text: &str, at: usize, word_start: bool) -> Option<usize> {
+    if !word_start || !text[at..].starts_with('"') {
+        return None;
+    }
+    text[at + 1..].find('"').map(|len| at + 1 + len)
 }
 
 /// Lo más largo que se cita completo de un texto del archivo, en bytes.

@@ -2,6 +2,8 @@
 
 use std::ops::Range;
 
+pub mod entrada;
+
 /// Todo lo anterior, por su nombre: `raytracer::tema2_texturas::Texture`.
 pub use tema2_texturas;
 pub use tema2_texturas::*;

@@ -7,8 +7,9 @@ use std::process::ExitCode;
 
 use raytracer::cli::{self, ExtraUsage, Options};
 use raytracer::{
-    DEFAULT_MEMORY_MIB, FinalScene, Raytracer, Tile, TileInfo, check_memory, check_tile_output,
-    estimate, fingerprint, load_tile, merge_tiles, parse_threads, save_tile, tracer, world,
+    DEFAULT_MEMORY_MIB, FinalScene, Raytracer, Tile, TileInfo, check_tile_output, entrada,
+    estimate, fingerprint, load_tile, merge_tiles, parse_threads, save_tile, start_budget, tracer,
+    world,
 };
 
 const PROGRAM: &str = "raytracer";
@@ -105,7 +106,7 @@ fn main() -> ExitCode {
             return cli::usage_error(PROGRAM, ABOUT, &EXTRA, &message);
         }
     }
-    let result = render(&options, &flags);
+    let result = render(&options, &flags).map_err(entrada::safe);
     cli::finish(PROGRAM, &options.output, result)
 }
 
@@ -117,10 +118,7 @@ fn main() -> ExitCode {
 /// prueba piloto no estima más de un día.
 fn render(options: &Options, flags: &Flags) -> Result<(), String> {
     cli::check_output_writable(&options.output)?;
-    let scene_bytes = std::fs::metadata(&options.scene).map_or(0, |m| m.len());
-    check_memory(scene_bytes, 0, flags.memory_mib)
-        .map_err(|why| format!("{}: {why}", options.scene.display()))?;
-    let scene: FinalScene = cli::load_file(&options.scene)?;
+    let scene: FinalScene = entrada::load_final_scene(&options.scene, flags.memory_mib)?;
     let world = world(&scene);
     let raytracer = tracer(&scene, &world, scene.resolve(flags.threads));
     let camera = raytracer.camera();
@@ -128,17 +126,17 @@ fn render(options: &Options, flags: &Flags) -> Result<(), String> {
         Some(tile) => tile.rows(camera.height)?,
         None => 0..camera.height,
     };
-    let pixels = camera.width as u64 * rows.len() as u64;
-    check_memory(scene_bytes, pixels, flags.memory_mib)?;
+    entrada::reserve_image(camera.width as u64 * rows.len() as u64)?;
     let work = estimate(&scene, &world, rows.clone());
     if let Some(warning) = work.verdict(raytracer.threads, flags.unlimited)? {
         eprintln!("{}: aviso: {warning}", options.scene.display());
     }
     match flags.tile {
-        None => raytracer
-            .render()
-            .save(&options.output)
-            .map_err(|e| e.to_string()),
+        None => {
+            let image = raytracer.render();
+            entrada::check_finite(&image, &world, camera, rows)?;
+            image.save(&options.output).map_err(|e| e.to_string())
+        }
         Some(tile) => {
             let info = TileInfo {
                 tile,
@@ -146,11 +144,9 @@ fn render(options: &Options, flags: &Flags) -> Result<(), String> {
                 height: camera.height,
                 scene: fingerprint(&scene),
             };
-            save_tile(
-                &raytracer.render_lines_with_bar(rows),
-                &info,
-                &options.output,
-            )
+            let image = raytracer.render_lines_with_bar(rows.clone());
+            entrada::check_finite(&image, &world, camera, rows)?;
+            save_tile(&image, &info, &options.output)
         }
     }
 }
@@ -176,7 +172,8 @@ fn merge(args: &[OsString]) -> ExitCode {
             output.display()
         ))
     } else {
+        start_budget(DEFAULT_MEMORY_MIB);
         merge_tiles(&tiles).and_then(|image| image.save(&output).map_err(|e| e.to_string()))
     };
-    cli::finish(PROGRAM, &output, result)
+    cli::finish(PROGRAM, &output, result.map_err(entrada::safe))
 }

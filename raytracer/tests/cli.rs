@@ -262,7 +262,7 @@ fn unir_revisa_los_trozos() {
     merge(&["a.txt"], "a.txt: no es un PNG válido");
     merge(
         &["no-existe.png"],
-        "no-existe.png: no se pudo abrir el trozo",
+        "no-existe.png: no se pudo leer el trozo",
     );
     // Olvidar la SALIDA: el primer trozo se tomaría por ella.
     dir.fails(

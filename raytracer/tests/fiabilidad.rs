@@ -269,7 +269,8 @@ fn una_escena_sin_luces_avisa() {
     );
 }
 
-// 7. Los errores del sistema, en español y con su texto después.
+// 7. Los errores del sistema y del PNG, sólo en español (el número de error
+// del sistema, si lo hay, entre paréntesis).
 
 #[test]
 fn los_errores_del_sistema_y_del_png_se_dicen_en_espanol() {
@@ -278,12 +279,15 @@ fn los_errores_del_sistema_y_del_png_se_dicen_en_espanol() {
     let out = run(EXE, &dir, &["--unir", "x.png", "falso.png"]);
     let err = stderr(&out);
     assert!(
-        err.contains("falso.png: no es un PNG válido, o está dañado o incompleto ("),
+        err.contains("falso.png: no es un PNG válido, o está dañado o incompleto\n"),
         "{err}"
     );
     let out = run(EXE, &dir, &["--unir", "x.png", "no-esta.png"]);
     let err = stderr(&out);
-    assert!(err.contains("no existe el archivo o la carpeta ("), "{err}");
+    assert!(
+        err.contains("no existe el archivo o la carpeta (error 2 del sistema)"),
+        "{err}"
+    );
 }
 
 // 8. La memoria se estima antes de reservarla.
@@ -297,7 +301,8 @@ fn una_imagen_que_no_cabe_en_memoria_no_empieza() {
     let err = stderr(&out);
     assert_eq!(out.status.code(), Some(1));
     assert!(
-        err.contains("1921 MiB") && err.contains("--memoria 2048"),
+        err.contains("la imagen (67108864 píxeles) necesitaría unos 1920 MiB")
+            && err.contains("--memoria 1984"),
         "{err}"
     );
     // Un trozo de una fila sí cabe.

@@ -8,7 +8,7 @@ use std::cell::Cell;
 use std::ops::Range;
 use std::time::Instant;
 
-use proyecto2::{Hit, LitScene, Material, Ray, Raytracer, Whitted, World};
+use proyecto2::{Hit, Light, LightType, LitScene, Material, Ray, Raytracer, Whitted, World};
 
 /// La memoria que el programa se permite por omisión, en MiB (`--memoria`).
 pub const DEFAULT_MEMORY_MIB: u64 = 1024;
@@ -28,6 +28,9 @@ pub const REFUSE_SECONDS: f64 = 86_400.0;
 const PILOT_RAYS: u64 = 200_000;
 /// Cuántos píxeles por lado prueba el piloto (8 × 8 = 64).
 const PILOT_GRID: usize = 8;
+/// Cuántas luces puntuales usa, como mucho, la prueba piloto: con más, usa
+/// una de cada tantas y multiplica sus rayos de sombra en proporción.
+pub const PILOT_LIGHTS: usize = 16;
 
 /// La memoria que pide un render: `Ok(bytes)`, o el mensaje si pasa de
 /// `limit_mib`. `scene_bytes` es el tamaño del archivo de escena, `pixels`
@@ -207,6 +210,8 @@ fn duration(seconds: f64) -> String {
 struct Counted<'a, W> {
     world: &'a W,
     rays: Cell<u64>,
+    /// De ellos, los de sombra.
+    shadows: Cell<u64>,
 }
 
 impl<W> Counted<'_, W> {
@@ -235,6 +240,7 @@ impl<W: World> World for Counted<'_, W> {
     }
 
     fn for_each_blocker(&self, ray: &Ray, visit: &mut dyn FnMut(usize) -> bool) {
+        self.shadows.set(self.shadows.get() + 1);
         if self.count() {
             self.world.for_each_blocker(ray, visit);
         }
@@ -246,6 +252,11 @@ impl<W: World> World for Counted<'_, W> {
 /// piloto: traza los rayos de 8 × 8 píxeles repartidos por las filas, a la
 /// profundidad de la escena, contando todos los rayos. `lit.world` puede
 /// ser cualquier [`World`] (el de la escena, o uno con mallas).
+///
+/// Cada choque lanza un rayo de sombra por luz puntual: con más de
+/// [`PILOT_LIGHTS`] luces, el piloto usa una de cada tantas (repartidas por
+/// la lista) y cuenta sus rayos de sombra multiplicados por la proporción,
+/// así que una escena de 20 000 luces cuesta lo que cuesta.
 ///
 /// Si el árbol de rayos es tan grande que la pasada se corta (más de
 /// 200 000 rayos), traza con profundidades 0, 1, 2… mientras quepan y
@@ -264,7 +275,20 @@ pub fn estimate_work<W: World>(
     let counted = Counted {
         world: lit.world,
         rays: Cell::new(0),
+        shadows: Cell::new(0),
     };
+    let point = |l: &&Light| l.kind != LightType::Ambient;
+    let points = lit.lights.iter().filter(point).count();
+    let step = points.div_ceil(PILOT_LIGHTS).max(1);
+    let lights: Vec<Light> = lit
+        .lights
+        .iter()
+        .filter(|l| !point(l))
+        .chain(lit.lights.iter().filter(point).step_by(step))
+        .copied()
+        .collect();
+    let sampled = lights.iter().filter(point).count().max(1);
+    let shadow_scale = points as f64 / sampled as f64;
     let pixels: Vec<(usize, usize)> = (0..PILOT_GRID)
         .flat_map(|i| (0..PILOT_GRID).map(move |j| (i, j)))
         .map(|(i, j)| {
@@ -279,18 +303,21 @@ pub fn estimate_work<W: World>(
     let mut pass = |depth: u32| {
         let lit = LitScene {
             world: &counted,
-            lights: lit.lights,
+            lights: &lights,
             camera,
         };
         let tracer = Whitted::from_lit(lit, depth);
         counted.rays.set(0);
+        counted.shadows.set(0);
         for &(x, y) in &pixels {
             let direction = camera.direction(x as f64 + 0.5, y as f64 + 0.5);
             tracer.trace(&mut Ray::from_unit(camera.position, direction), 0);
         }
         let rays = counted.rays.get();
         traced += rays.min(PILOT_RAYS);
-        (rays <= PILOT_RAYS).then(|| rays as f64 / pixels.len().max(1) as f64)
+        let shadows = counted.shadows.get() as f64;
+        let all = rays as f64 - shadows + shadows * shadow_scale;
+        (rays <= PILOT_RAYS).then(|| all / pixels.len().max(1) as f64)
     };
     let (rays_per_sample, extrapolated) = match pass(depth) {
         Some(r) => (r, false),

@@ -2,13 +2,16 @@
 //! filas), cada uno en su archivo, y la unión de los trozos.
 
 use std::fmt;
-use std::fs::{self, File};
-use std::io::BufReader;
+use std::fs;
+use std::io::Cursor;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::str::FromStr;
 
-use proyecto2::{Color, Image, describe_io_error};
+use proyecto2::{Color, Image, MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE, describe_io_error};
+
+use crate::budget::{BYTES_PER_PIXEL, reserve};
+use crate::files::{describe_io, read_limited, shown_path};
 
 /// La palabra clave del fragmento de texto (tEXt) que cada trozo PNG lleva
 /// dentro: qué trozo es, de qué imagen y de qué escena.
@@ -136,20 +139,41 @@ pub fn scene_fingerprint(scene: &proyecto2::Scene) -> u64 {
     })
 }
 
-/// Un error al leer un PNG, en español, con el texto del decodificador después.
+/// Un error al leer un PNG, sólo en español.
 fn describe_png_error(e: &png::DecodingError) -> String {
     match e {
         png::DecodingError::IoError(e) => {
-            format!("no se pudo leer el trozo: {}", describe_io_error(e))
+            format!("no se pudo leer el trozo: {}", describe_io(e))
         }
         png::DecodingError::Format(_) => {
-            format!("no es un PNG válido, o está dañado o incompleto ({e})")
+            "no es un PNG válido, o está dañado o incompleto".to_string()
         }
         png::DecodingError::LimitsExceeded => {
-            format!("el PNG es demasiado grande para leerlo ({e})")
+            "el PNG pediría más memoria de la que dicen sus medidas: está dañado".to_string()
         }
-        png::DecodingError::Parameter(_) => format!("no se pudo leer el PNG ({e})"),
+        png::DecodingError::Parameter(_) => "no se pudo leer el PNG".to_string(),
     }
+}
+
+/// Lo más que se lee de un trozo: lo que mide, sin comprimir, la imagen
+/// más grande que acepta una escena (3 bytes por píxel), y un poco más.
+pub const MAX_TILE_BYTES: u64 = MAX_IMAGE_PIXELS * 3 + (1 << 20);
+
+/// Revisa lo que un trozo dice de sí mismo antes de creerle: la imagen
+/// completa no pasa de lo que acepta una escena (`image_size`), y hay a lo
+/// más un trozo por fila.
+fn check_info(info: &TileInfo) -> Result<(), String> {
+    let (w, h) = (info.width as u64, info.height as u64);
+    if w == 0 || h == 0 || w > MAX_IMAGE_SIDE || h > MAX_IMAGE_SIDE || w * h > MAX_IMAGE_PIXELS {
+        return Err(format!(
+            "la marca del trozo dice que la imagen completa mide {}×{}, y una imagen mide de 1 a {MAX_IMAGE_SIDE} píxeles por lado y a lo más {MAX_IMAGE_PIXELS} en total: el trozo está dañado",
+            info.width, info.height
+        ));
+    }
+    info.tile
+        .rows(info.height)
+        .map(|_| ())
+        .map_err(|why| format!("la marca del trozo está dañada: {why}"))
 }
 
 /// Revisa el nombre de un trozo: se guardan en PNG, que puede llevar dentro
@@ -203,14 +227,12 @@ pub fn save_tile(image: &Image, info: &TileInfo, path: &Path) -> Result<(), Stri
 /// Lee un trozo guardado con [`save_tile`]: lo que dice de sí mismo y sus
 /// píxeles a 8 bits (RGB, fila por fila).
 pub fn load_tile(path: &Path) -> Result<(TileInfo, Vec<u8>), String> {
-    let name = path.display();
-    let file = File::open(path).map_err(|e| {
-        format!(
-            "{name}: no se pudo abrir el trozo: {}",
-            describe_io_error(&e)
-        )
-    })?;
-    let mut reader = png::Decoder::new(BufReader::new(file))
+    let name = shown_path(path);
+    let bytes = read_limited(path, "el trozo", MAX_TILE_BYTES)?;
+    let limits = png::Limits {
+        bytes: MAX_TILE_BYTES as usize,
+    };
+    let mut reader = png::Decoder::new_with_limits(Cursor::new(bytes), limits)
         .read_info()
         .map_err(|e| format!("{name}: {}", describe_png_error(&e)))?;
     let info = reader
@@ -223,6 +245,7 @@ pub fn load_tile(path: &Path) -> Result<(TileInfo, Vec<u8>), String> {
             format!("{name}: no es un trozo (le falta la marca «{TILE_KEYWORD}»; ¿se renderizó con --tile?)")
         })?
         .ok_or_else(|| format!("{name}: la marca «{TILE_KEYWORD}» del trozo está dañada"))?;
+    check_info(&info).map_err(|why| format!("{name}: {why}"))?;
     let (width, height) = reader.info().size();
     let rows = info.tile.rows(info.height)?;
     let color = reader.output_color_type();
@@ -256,6 +279,8 @@ pub fn merge_tiles(paths: &[PathBuf]) -> Result<Image, String> {
         return Err("no hay trozos que unir".to_string());
     };
     let (expected, _) = load_tile(first)?;
+    let pixels = (expected.width * expected.height) as u64;
+    reserve(pixels.saturating_mul(BYTES_PER_PIXEL), "la imagen unida")?;
     let mut slots: Vec<Option<(&Path, Vec<u8>)>> = vec![None; expected.tile.count];
     for path in paths {
         let (info, pixels) = load_tile(path)?;
@@ -305,11 +330,19 @@ pub fn merge_tiles(paths: &[PathBuf]) -> Result<Image, String> {
         [one] => {
             return Err(format!("falta el trozo {one} de {}", expected.tile.count));
         }
-        [first @ .., last] => {
+        [first @ .., last] if missing.len() <= 10 => {
             return Err(format!(
                 "faltan los trozos {} y {last} de {}",
                 first.join(", "),
                 expected.tile.count
+            ));
+        }
+        all => {
+            return Err(format!(
+                "faltan {} de los {} trozos: {}…",
+                all.len(),
+                expected.tile.count,
+                all[..10].join(", ")
             ));
         }
     }
