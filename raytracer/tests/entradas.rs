@@ -75,7 +75,10 @@ fn grid_obj(n: usize) -> String {
 
 /// Un PNG negro de `w × h`.
 fn png(w: usize, h: usize) -> Vec<u8> {
-    let path = std::env::temp_dir().join(format!("entradas-{w}x{h}-{}.png", std::process::id()));
+    static COUNT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = COUNT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let path =
+        std::env::temp_dir().join(format!("entradas-{w}x{h}-{}-{n}.png", std::process::id()));
     Image::new(w, h).save(&path).unwrap();
     let bytes = std::fs::read(&path).unwrap();
     let _ = std::fs::remove_file(&path);
@@ -644,4 +647,29 @@ fn las_coordenadas_del_obj_se_leen_en_f64() {
         .unwrap()
         .scene;
     assert_eq!(scene.meshes[0].positions[0].x, 0.1);
+}
+
+#[test]
+fn d3_una_coordenada_enorme_no_desborda_y_una_infinita_no_se_esconde() {
+    use raytracer::{Color, Filter, Level, MipMap, Texture, Vector3, Wrap};
+    let level = Level {
+        width: 2,
+        height: 1,
+        texels: vec![Color::new(1.0, 0.0, 0.0), Color::new(0.0, 1.0, 0.0)],
+    };
+    for wrap in [Wrap::Repeat, Wrap::Clamp, Wrap::Mirror] {
+        let texture = Texture::Image {
+            image: std::sync::Arc::new(MipMap::new(level.clone())),
+            filter: Filter::LinearMipmapLinear,
+            wrap,
+            scale: [2.0, 2.0],
+        };
+        let c = texture.color([1e300, 0.25], Vector3::ZERO, 0.01);
+        assert!(c.r.is_finite() && c.g.is_finite(), "{wrap:?}: {c:?}");
+        let c = texture.color([f64::INFINITY, 0.25], Vector3::ZERO, 0.01);
+        assert!(
+            c.r.is_nan(),
+            "{wrap:?}: un infinito no debe volverse un color: {c:?}"
+        );
+    }
 }

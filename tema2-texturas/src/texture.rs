@@ -269,6 +269,11 @@ impl Texture {
                 scale,
             } => {
                 let (u, v) = (uv[0] * scale[0], uv[1] * scale[1]);
+                if !(u.is_finite() && v.is_finite()) {
+                    // Sin sentido: que lo vea la revisión de la imagen.
+                    return Color::new(f64::NAN, f64::NAN, f64::NAN);
+                }
+                let (u, v) = (tame(u, *wrap), tame(v, *wrap));
                 let level0 = &image.levels[0];
                 let texels =
                     footprint * scale[0].max(scale[1]) * level0.width.max(level0.height) as f64;
@@ -282,6 +287,19 @@ impl Texture {
             } => bricks(uv[0] * scale[0], uv[1] * scale[1], *brick, *mortar),
             Texture::Marble { a, b, scale } => marble(point * *scale, *a, *b),
         }
+    }
+}
+
+/// Una coordenada de textura enorme (más de 10⁹ repeticiones), llevada a
+/// una que da el mismo texel con `wrap` (el periodo de `repeat` y de
+/// `mirror` cabe en 2), para que contar texels no desborde un `i64`.
+fn tame(x: f64, wrap: Wrap) -> f64 {
+    if x.abs() <= 1e9 {
+        x
+    } else if wrap == Wrap::Clamp {
+        x.clamp(-1.0, 2.0)
+    } else {
+        x.rem_euclid(2.0)
     }
 }
 
