@@ -6,7 +6,7 @@ use std::path::Path;
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
-use fiabilidad::{Outcome, Rng, check, line_pool, mutate};
+use fiabilidad::{Outcome, Rng, check_case, line_pool, mutate_case};
 
 /// Una entrada que tarda más que esto se informa como lenta.
 const SLOW: Duration = Duration::from_secs(2);
@@ -42,9 +42,10 @@ fn main() -> ExitCode {
     let (mut rejected, mut refused, mut rendered, mut findings) = (0u64, 0u64, 0u64, 0u64);
     let out = Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/fiabilidad");
     for case in 0..cases {
-        let text = mutate(&mut rng, &pool);
+        let case_data = mutate_case(&mut rng, &pool);
+        let text = &case_data.scene;
         let t = Instant::now();
-        let outcome = check(&text);
+        let outcome = check_case(&case_data);
         let slow = t.elapsed() > SLOW;
         let finding = match outcome {
             Ok(Outcome::Rejected) => {
@@ -66,13 +67,20 @@ fn main() -> ExitCode {
             findings += 1;
             let _ = std::fs::create_dir_all(&out);
             let file = out.join(format!("hallazgo-{seed}-{case}.txt"));
-            let _ = std::fs::write(&file, &text);
+            let _ = std::fs::write(&file, text);
+            // Los archivos mutados del caso, al lado, con su nombre.
+            let folder = out.join(format!("hallazgo-{seed}-{case}"));
+            let _ = std::fs::create_dir_all(&folder);
+            let _ = std::fs::write(folder.join("mutada.obj"), &case_data.obj);
+            let _ = std::fs::write(folder.join("mutada.png"), &case_data.png);
+            let _ = std::fs::write(folder.join("mutada.jpg"), &case_data.jpg);
             eprintln!(
                 "hallazgo en el caso {case}: {what}\n  escena en {}",
                 file.display()
             );
         }
     }
+    let _ = std::fs::remove_dir_all(fiabilidad::data_dir());
     println!(
         "{cases} escenas mutadas (semilla {seed}) en {:.1} s: {rejected} rechazadas con un error, {refused} que el programa no empezaría, {rendered} renderizadas; {findings} hallazgos",
         start.elapsed().as_secs_f64()

@@ -56,3 +56,45 @@ fn una_corrida_corta_no_encuentra_nada_y_cubre_los_tres_desenlaces() {
     }
     assert!(outcomes[0] > 100 && outcomes[2] > 100, "{outcomes:?}");
 }
+
+#[test]
+fn el_mutador_llega_a_los_lectores_de_obj_y_de_imagenes() {
+    use fiabilidad::{check_case, data_dir, mutate_case};
+    use raytracer::{FinalScene, Texture, parse_scene};
+    let pool = line_pool();
+    let mut rng = Rng::new(3);
+    // [leídos, rechazados] por el lector de OBJ y por el de imágenes.
+    let (mut obj, mut image) = ([0; 2], [0; 2]);
+    let file = data_dir().join("fuzz.txt").to_string_lossy().into_owned();
+    for case in 0..3000 {
+        let c = mutate_case(&mut rng, &pool);
+        if let Err(f) = check_case(&c) {
+            panic!("caso {case}: {}\n{}", f.what, c.scene);
+        }
+        match parse_scene::<FinalScene>(&c.scene, &file) {
+            Ok(loaded) => {
+                let scene = loaded.scene;
+                obj[0] += usize::from(!scene.meshes.is_empty());
+                let images = scene
+                    .textures
+                    .iter()
+                    .any(|(_, t)| matches!(t, Texture::Image { .. }));
+                image[0] += usize::from(images);
+            }
+            Err(e) => {
+                let m = e.message;
+                obj[1] += usize::from(m.contains(".obj:") || m.contains(".obj: "));
+                image[1] += usize::from(m.contains(".png: ") || m.contains(".jpg: "));
+            }
+        }
+    }
+    eprintln!("OBJ {obj:?}, imágenes {image:?}");
+    assert!(
+        obj[0] > 40 && obj[1] > 40,
+        "OBJ leídos y rechazados: {obj:?}"
+    );
+    assert!(
+        image[0] > 40 && image[1] > 20,
+        "imágenes leídas y rechazadas: {image:?}"
+    );
+}

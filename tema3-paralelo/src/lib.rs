@@ -9,8 +9,8 @@ mod tiles;
 
 pub use budget::{
     BYTES_PER_PIXEL, BYTES_PER_SCENE_BYTE, BYTES_PER_TEXEL, BYTES_PER_TRIANGLE, BYTES_PER_VERTEX,
-    DEFAULT_MEMORY_MIB, REFUSE_SECONDS, WARN_SECONDS, WorkEstimate, check_memory, end_budget,
-    estimate_work, reserve, reserved, start_budget,
+    DEFAULT_MEMORY_MIB, PILOT_LIGHTS, REFUSE_SECONDS, WARN_SECONDS, WorkEstimate, check_memory,
+    end_budget, estimate_work, reserve, reserved, start_budget,
 };
 pub use parallel::{Engine, Parallel, Progress, RowJob, for_each_row_rayon, for_each_row_scoped};
 pub use progress::StderrProgress;
