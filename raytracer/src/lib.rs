@@ -2,6 +2,7 @@
 
 use std::ops::Range;
 
+pub mod entrada;
 mod program;
 pub use program::run;
 

@@ -8,8 +8,8 @@ use std::process::ExitCode;
 
 use crate::cli::{self, ExtraUsage, Options};
 use crate::{
-    DEFAULT_MEMORY_MIB, FinalScene, Raytracer, SceneKeywords, Tile, TileInfo, check_memory,
-    check_tile_output, estimate, fingerprint, load_tile, merge_tiles, parse_threads, save_tile,
+    DEFAULT_MEMORY_MIB, FinalScene, Raytracer, SceneKeywords, Tile, TileInfo, check_tile_output,
+    entrada, estimate, fingerprint, load_tile, merge_tiles, parse_threads, save_tile, start_budget,
     tracer, world,
 };
 
@@ -119,7 +119,7 @@ where
             return cli::usage_error(program, about, &extra(), &message);
         }
     }
-    let result = render::<S>(&options, &flags);
+    let result = render::<S>(&options, &flags).map_err(entrada::safe);
     cli::finish(program, &options.output, result)
 }
 
@@ -134,10 +134,7 @@ where
     S: SceneKeywords + Borrow<FinalScene>,
 {
     cli::check_output_writable(&options.output)?;
-    let scene_bytes = std::fs::metadata(&options.scene).map_or(0, |m| m.len());
-    check_memory(scene_bytes, 0, flags.memory_mib)
-        .map_err(|why| format!("{}: {why}", options.scene.display()))?;
-    let loaded: S = cli::load_file(&options.scene)?;
+    let loaded: S = entrada::load_final_scene(&options.scene, flags.memory_mib)?;
     let scene: &FinalScene = loaded.borrow();
     let world = world(scene);
     let raytracer = tracer(scene, &world, scene.resolve(flags.threads));
@@ -146,17 +143,17 @@ where
         Some(tile) => tile.rows(camera.height)?,
         None => 0..camera.height,
     };
-    let pixels = camera.width as u64 * rows.len() as u64;
-    check_memory(scene_bytes, pixels, flags.memory_mib)?;
+    entrada::reserve_image(camera.width as u64 * rows.len() as u64)?;
     let work = estimate(scene, &world, rows.clone());
     if let Some(warning) = work.verdict(raytracer.threads, flags.unlimited)? {
         eprintln!("{}: aviso: {warning}", options.scene.display());
     }
     match flags.tile {
-        None => raytracer
-            .render()
-            .save(&options.output)
-            .map_err(|e| e.to_string()),
+        None => {
+            let image = raytracer.render();
+            entrada::check_finite(&image, &world, camera, rows)?;
+            image.save(&options.output).map_err(|e| e.to_string())
+        }
         Some(tile) => {
             let info = TileInfo {
                 tile,
@@ -164,11 +161,9 @@ where
                 height: camera.height,
                 scene: fingerprint(scene),
             };
-            save_tile(
-                &raytracer.render_lines_with_bar(rows),
-                &info,
-                &options.output,
-            )
+            let image = raytracer.render_lines_with_bar(rows.clone());
+            entrada::check_finite(&image, &world, camera, rows)?;
+            save_tile(&image, &info, &options.output)
         }
     }
 }
@@ -194,7 +189,8 @@ fn merge(program: &str, about: &str, args: &[OsString]) -> ExitCode {
             output.display()
         ))
     } else {
+        start_budget(DEFAULT_MEMORY_MIB);
         merge_tiles(&tiles).and_then(|image| image.save(&output).map_err(|e| e.to_string()))
     };
-    cli::finish(program, &output, result)
+    cli::finish(program, &output, result.map_err(entrada::safe))
 }

@@ -8,7 +8,7 @@ mod triangle;
 mod world;
 
 pub use mesh::{Mesh, bounds, face_normal, vertex_normals};
-pub use obj::{ObjError, Placement, load_obj};
+pub use obj::{LoadedMesh, MAX_OBJ_BYTES, MAX_TEXCOORD, ObjError, Placement, load_obj, read_obj};
 pub use objects::{SceneObject, Shapes, intersect_object, object_bounds, object_hit};
 pub use scene::Scene;
 pub use triangle::{Triangle, TriangleHit, watertight};

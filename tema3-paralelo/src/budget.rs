@@ -8,7 +8,7 @@ use std::cell::Cell;
 use std::ops::Range;
 use std::time::Instant;
 
-use proyecto2::{Hit, LitScene, Material, Ray, Raytracer, Whitted, World};
+use proyecto2::{Hit, Light, LightType, LitScene, Material, Ray, Raytracer, Whitted, World};
 
 /// La memoria que el programa se permite por omisión, en MiB (`--memoria`).
 pub const DEFAULT_MEMORY_MIB: u64 = 1024;
@@ -28,6 +28,9 @@ pub const REFUSE_SECONDS: f64 = 86_400.0;
 const PILOT_RAYS: u64 = 200_000;
 /// Cuántos píxeles por lado prueba el piloto (8 × 8 = 64).
 const PILOT_GRID: usize = 8;
+/// Cuántas luces puntuales usa, como mucho, la prueba piloto: con más, usa
+/// una de cada tantas y multiplica sus rayos de sombra en proporción.
+pub const PILOT_LIGHTS: usize = 16;
 
 /// La memoria que pide un render: `Ok(bytes)`, o el mensaje si pasa de
 /// `limit_mib`. `scene_bytes` es el tamaño del archivo de escena, `pixels`
@@ -48,6 +51,91 @@ pub fn check_memory(scene_bytes: u64, pixels: u64, limit_mib: u64) -> Result<u64
         mib(scene),
         mib(total).next_power_of_two().max(limit_mib * 2)
     ))
+}
+
+thread_local! {
+    /// El presupuesto de memoria del render en curso (en este hilo, el que
+    /// lee la escena): `(límite, reservado, empezado)`, en bytes. Sin
+    /// [`start_budget`], cada reserva se compara sola con el límite por
+    /// omisión y no se acumula (un programa que lee muchas escenas).
+    static BUDGET: Cell<(u64, u64, bool)> = const { Cell::new((DEFAULT_MEMORY_MIB << 20, 0, false)) };
+}
+
+/// Bytes por texel de una textura: la imagen decodificada (hasta 8, con
+/// 16 bits por canal y alfa), la de 8 bits RGB (3), los colores en `f64`
+/// (24) y su cadena de mipmaps (un tercio más, 8), redondeado.
+pub const BYTES_PER_TEXEL: u64 = 48;
+/// Bytes por triángulo de una malla: sus índices en `tobj` y en la malla
+/// (24), su normal de cara (24) y la estructura de datos que se arma sobre
+/// él (cajas, centroides, nodos y orden de una BVH: unos 200).
+pub const BYTES_PER_TRIANGLE: u64 = 256;
+/// Bytes por vértice de una malla: posición, normal y coordenadas de
+/// textura en `tobj` y en la malla (128), y la tabla que une índices (32).
+pub const BYTES_PER_VERTEX: u64 = 160;
+
+/// Empieza el presupuesto de memoria de un render: `limit_mib` MiB, nada
+/// reservado. Lo que lee la escena (el texto, las mallas, las texturas) y
+/// la imagen se reservan con [`reserve`] antes de ocupar la memoria.
+pub fn start_budget(limit_mib: u64) {
+    BUDGET.with(|b| b.set((limit_mib.saturating_mul(1 << 20), 0, true)));
+}
+
+/// Lo reservado hasta ahora en el presupuesto, en bytes.
+pub fn reserved() -> u64 {
+    BUDGET.with(|b| b.get().1)
+}
+
+/// Termina el presupuesto que empezó [`start_budget`].
+pub fn end_budget() {
+    BUDGET.with(|b| b.set((DEFAULT_MEMORY_MIB << 20, 0, false)));
+}
+
+/// Reserva `bytes` para `what` («la malla «x.obj» (10000000 triángulos)»),
+/// o explica en español que no caben: qué es grande, cuánto pide, el
+/// límite y el `--memoria` con el que cabría.
+pub fn reserve(bytes: u64, what: &str) -> Result<(), String> {
+    BUDGET.with(|b| {
+        let (limit, used, started) = b.get();
+        let total = used.saturating_add(bytes);
+        if total <= limit {
+            if started {
+                b.set((limit, total, true));
+            }
+            return Ok(());
+        }
+        let mib = |b: u64| b.div_ceil(1 << 20);
+        Err(format!(
+            "{what} necesitaría unos {} MiB de memoria; con los {} MiB ya reservados pasa del límite de {} MiB: súbelo con --memoria {} (o más) si la máquina los tiene",
+            mib(bytes),
+            mib(used),
+            limit >> 20,
+            mib(total).div_ceil(64) * 64
+        ))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn el_presupuesto_acumula_y_dice_con_que_memoria_cabria() {
+        start_budget(64);
+        assert!(reserve(40 << 20, "la malla «a.obj»").is_ok());
+        let e = reserve(40 << 20, "la textura «b.png»").unwrap_err();
+        assert!(
+            e.starts_with("la textura «b.png» necesitaría unos 40 MiB"),
+            "{e}"
+        );
+        assert!(e.contains("con los 40 MiB ya reservados"), "{e}");
+        assert!(e.contains("--memoria 128"), "{e}");
+        assert_eq!(reserved(), 40 << 20);
+        end_budget();
+        // Sin presupuesto empezado, nada se acumula.
+        assert!(reserve(1000 << 20, "x").is_ok());
+        assert!(reserve(1000 << 20, "x").is_ok());
+        assert!(reserve(2000 << 20, "x").is_err());
+    }
 }
 
 /// Lo que estima la prueba piloto sobre el trabajo de un render.
@@ -122,6 +210,8 @@ fn duration(seconds: f64) -> String {
 struct Counted<'a, W> {
     world: &'a W,
     rays: Cell<u64>,
+    /// De ellos, los de sombra.
+    shadows: Cell<u64>,
 }
 
 impl<W> Counted<'_, W> {
@@ -150,6 +240,7 @@ impl<W: World> World for Counted<'_, W> {
     }
 
     fn for_each_blocker(&self, ray: &Ray, visit: &mut dyn FnMut(usize) -> bool) {
+        self.shadows.set(self.shadows.get() + 1);
         if self.count() {
             self.world.for_each_blocker(ray, visit);
         }
@@ -161,6 +252,11 @@ impl<W: World> World for Counted<'_, W> {
 /// piloto: traza los rayos de 8 × 8 píxeles repartidos por las filas, a la
 /// profundidad de la escena, contando todos los rayos. `lit.world` puede
 /// ser cualquier [`World`] (el de la escena, o uno con mallas).
+///
+/// Cada choque lanza un rayo de sombra por luz puntual: con más de
+/// [`PILOT_LIGHTS`] luces, el piloto usa una de cada tantas (repartidas por
+/// la lista) y cuenta sus rayos de sombra multiplicados por la proporción,
+/// así que una escena de 20 000 luces cuesta lo que cuesta.
 ///
 /// Si el árbol de rayos es tan grande que la pasada se corta (más de
 /// 200 000 rayos), traza con profundidades 0, 1, 2… mientras quepan y
@@ -179,7 +275,20 @@ pub fn estimate_work<W: World>(
     let counted = Counted {
         world: lit.world,
         rays: Cell::new(0),
+        shadows: Cell::new(0),
     };
+    let point = |l: &&Light| l.kind != LightType::Ambient;
+    let points = lit.lights.iter().filter(point).count();
+    let step = points.div_ceil(PILOT_LIGHTS).max(1);
+    let lights: Vec<Light> = lit
+        .lights
+        .iter()
+        .filter(|l| !point(l))
+        .chain(lit.lights.iter().filter(point).step_by(step))
+        .copied()
+        .collect();
+    let sampled = lights.iter().filter(point).count().max(1);
+    let shadow_scale = points as f64 / sampled as f64;
     let pixels: Vec<(usize, usize)> = (0..PILOT_GRID)
         .flat_map(|i| (0..PILOT_GRID).map(move |j| (i, j)))
         .map(|(i, j)| {
@@ -194,18 +303,21 @@ pub fn estimate_work<W: World>(
     let mut pass = |depth: u32| {
         let lit = LitScene {
             world: &counted,
-            lights: lit.lights,
+            lights: &lights,
             camera,
         };
         let tracer = Whitted::from_lit(lit, depth);
         counted.rays.set(0);
+        counted.shadows.set(0);
         for &(x, y) in &pixels {
             let direction = camera.direction(x as f64 + 0.5, y as f64 + 0.5);
             tracer.trace(&mut Ray::from_unit(camera.position, direction), 0);
         }
         let rays = counted.rays.get();
         traced += rays.min(PILOT_RAYS);
-        (rays <= PILOT_RAYS).then(|| rays as f64 / pixels.len().max(1) as f64)
+        let shadows = counted.shadows.get() as f64;
+        let all = rays as f64 - shadows + shadows * shadow_scale;
+        (rays <= PILOT_RAYS).then(|| all / pixels.len().max(1) as f64)
     };
     let (rays_per_sample, extrapolated) = match pass(depth) {
         Some(r) => (r, false),

@@ -190,8 +190,12 @@ fn tricks(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), String> 
     // El mismo código con el apoyo oficial: lo que aprueba (las filas en
     // que el valor por omisión es el correcto) es lo que debe aprobar aquél.
     let control = skeleton(&class, "ayudante-control", p1)?;
-    crate::copy_tree(&dir.join(p1).join("src"), &control.join(p1).join("src"), &|_| false)
-        .map_err(|e| e.to_string())?;
+    crate::copy_tree(
+        &dir.join(p1).join("src"),
+        &control.join(p1).join("src"),
+        &|_| false,
+    )
+    .map_err(|e| e.to_string())?;
 
     // ruta
     let dir = skeleton(&class, "ruta", p1)?;
