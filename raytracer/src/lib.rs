@@ -63,7 +63,7 @@ pub fn estimate(scene: &FinalScene, world: &FinalWorld<'_>, rows: Range<usize>) 
 /// La huella de lo que determina la imagen: la de [`scene_fingerprint`]
 /// (cámara, materiales, esferas y planos, luces, `depth`, `oversampling`),
 /// la descripción de cada objeto añadido en su orden
-/// ([`tema1_mallas::SceneObject::describe`]: un objeto de cualquier crate
+/// ([`SceneObject::describe`]: un objeto de cualquier crate
 /// entra solo, porque describirse es parte del rasgo) y las texturas. No
 /// entra lo que no cambia la imagen: comentarios, espacios, cómo se
 /// escribió un número, el nombre de un archivo.

@@ -84,7 +84,7 @@ impl Flags {
 /// El programa final entero —opciones, `--threads`, `--tile`, `--unir`,
 /// `--memoria`, la prueba piloto— para la escena `S`: la del cuaderno
 /// ([`FinalScene`]) o una que la extienda con palabras clave y primitivas
-/// nuevas ([`tema1_mallas::SceneObject`]). Es todo el `main` del programa
+/// nuevas ([`SceneObject`](crate::SceneObject)). Es todo el `main` del programa
 /// `raytracer`; una crate que añade una primitiva escribe el suyo en tres
 /// líneas:
 ///

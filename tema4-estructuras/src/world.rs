@@ -65,7 +65,7 @@ pub enum Shape<'a> {
     Sphere(Sphere),
     /// Un plano de la escena (no tiene caja: se queda fuera del árbol).
     Plane(Plane),
-    /// Un triángulo suelto (Möller–Trumbore, como [`Triangle::intersect`]).
+    /// Un triángulo suelto (Möller–Trumbore, como [`Triangle::moller_trumbore`]).
     Loose([Vector3; 3]),
     /// Un triángulo de una malla (la prueba estanca, como [`tema1_mallas::Mesh::closest`]).
     Mesh([Vector3; 3]),
