@@ -673,3 +673,71 @@ fn d3_una_coordenada_enorme_no_desborda_y_una_infinita_no_se_esconde() {
         );
     }
 }
+
+// Del issue 21: texturas BMP y TGA, con el mismo trato que un PNG, y una
+// textura de una sola fila (una rampa de color a lo largo de u).
+
+#[test]
+fn bmp_y_tga_se_leen_y_cortados_son_un_error() {
+    let pixels: Vec<u8> = (0..8 * 4 * 3).map(|i| (i * 11 % 256) as u8).collect();
+    for (ext, format) in [
+        ("bmp", image::ImageFormat::Bmp),
+        ("tga", image::ImageFormat::Tga),
+    ] {
+        let mut bytes = std::io::Cursor::new(Vec::new());
+        image::RgbImage::from_raw(8, 4, pixels.clone())
+            .unwrap()
+            .write_to(&mut bytes, format)
+            .unwrap();
+        let bytes = bytes.into_inner();
+        let file = format!("t.{ext}");
+        let text = scene(&format!("texture 1 image {file}"));
+        let files: &[(&str, &[u8])] = &[("e.txt", text.as_bytes()), (&file, &bytes)];
+        let (out, _) = program(
+            &format!("{ext}-entero"),
+            files,
+            &["e.txt", "-o", "salida.png"],
+        );
+        assert!(out.status.success(), "{ext}: {}", stderr(&out));
+        let half = &bytes[..bytes.len() / 2];
+        let files: &[(&str, &[u8])] = &[("e.txt", text.as_bytes()), (&file, half)];
+        let (out, dir) = program(
+            &format!("{ext}-cortado"),
+            files,
+            &["e.txt", "-o", "salida.png"],
+        );
+        assert_refused(
+            &out,
+            &dir,
+            &[&format!("t.{ext}: la imagen está dañada o incompleta")],
+        );
+    }
+}
+
+#[test]
+fn una_textura_de_una_fila_es_una_rampa_a_lo_largo_de_u() {
+    let dir = temp_dir("entradas", "rampa");
+    let ramp = Image {
+        width: 4,
+        height: 1,
+        data: (0..4)
+            .map(|i| raytracer::Color::new(i as f64 / 3.0, 0.0, 0.0))
+            .collect(),
+    };
+    ramp.save(&dir.join("rampa.png")).unwrap();
+    let level = raytracer::load_image(&dir.join("rampa.png")).unwrap();
+    let mip = raytracer::MipMap::new(level);
+    assert_eq!(format!("{mip:?}"), "MipMap(4×1 → 2×1 → 1×1)");
+    for (u, expected) in [(0.1, 0.0), (0.4, 1.0 / 3.0), (0.6, 2.0 / 3.0), (0.9, 1.0)] {
+        for v in [0.0, 0.5, 0.99] {
+            let c = mip.sample(
+                u,
+                v,
+                0.0,
+                raytracer::Filter::Nearest,
+                raytracer::Wrap::Repeat,
+            );
+            assert!((c.r - expected).abs() < 1e-2, "u {u}, v {v}: {c:?}");
+        }
+    }
+}

@@ -326,7 +326,8 @@ pub const MAX_IMAGE_BYTES: u64 = 256 << 20;
 /// comprimidos de un PNG (iCCP, zTXt, iTXt).
 const DEFLATE_RATIO: u64 = 1032;
 
-/// Lee una imagen PNG o JPEG como el nivel 0 de una textura: cada canal de
+/// Lee una imagen PNG, JPEG, BMP o TGA (por su extensión `.tga`, que no
+/// tiene firma) como el nivel 0 de una textura: cada canal de
 /// 8 bits, dividido entre 255, tal como está guardado (sin decodificar sRGB:
 /// el programa escribe sus imágenes igual, así que la textura se ve como en
 /// el archivo).
@@ -336,8 +337,9 @@ const DEFLATE_RATIO: u64 = 1032;
 /// su tamaño, el alto y el ancho de la cabecera ([`MAX_TEXELS`]) y la
 /// memoria que pedirían la imagen, su cadena de mipmaps y los fragmentos
 /// comprimidos de un PNG, contra el presupuesto de `--memoria`
-/// ([`tema1_mallas::reserve`]). Un JPEG cortado (sin su marca final) es un
-/// error, no media textura.
+/// ([`tema1_mallas::reserve`]). Una imagen cortada (un PNG sin su fragmento
+/// final, un JPEG sin su marca final, un BMP o un TGA más cortos de lo que
+/// dice su cabecera) es un error, no media textura.
 pub fn load_image(path: &Path) -> Result<Level, String> {
     let name = shown_path(path);
     let size = check_regular(path, "la imagen")?;
@@ -346,19 +348,32 @@ pub fn load_image(path: &Path) -> Result<Level, String> {
         &format!("el archivo de la imagen {name} ({size} bytes)"),
     )?;
     let bytes = read_limited(path, "la imagen", MAX_IMAGE_BYTES)?;
+    use image::ImageFormat as F;
+    let tga = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("tga"));
     let format = image::guess_format(&bytes)
         .ok()
-        .filter(|f| matches!(f, image::ImageFormat::Png | image::ImageFormat::Jpeg));
+        .filter(|f| matches!(f, F::Png | F::Jpeg | F::Bmp))
+        .or(tga.then_some(F::Tga));
     let Some(format) = format else {
         return Err(format!(
-            "{name}: no es una imagen que se pueda leer; las texturas son PNG o JPEG"
+            "{name}: no es una imagen que se pueda leer; las texturas son PNG, JPEG, BMP o TGA"
         ));
     };
     let damaged = |why: &str| format!("{name}: la imagen está dañada o incompleta ({why})");
     let extra = match format {
-        image::ImageFormat::Png => png_compressed_bytes(&bytes).map_err(damaged)?,
-        _ => {
+        F::Png => png_compressed_bytes(&bytes).map_err(damaged)?,
+        F::Jpeg => {
             check_jpeg_complete(&bytes).map_err(damaged)?;
+            0
+        }
+        F::Bmp => {
+            check_bmp_complete(&bytes).map_err(damaged)?;
+            0
+        }
+        _ => {
+            check_tga_complete(&bytes).map_err(damaged)?;
             0
         }
     };
@@ -410,7 +425,15 @@ fn describe_image_error(e: &image::ImageError) -> String {
             "decodificarla pediría más memoria de la que dice su cabecera: está dañada o es una trampa".to_string()
         }
         E::Unsupported(_) => {
-            "su formato o alguna de sus opciones no se admite; las texturas son PNG o JPEG de 8 bits por canal".to_string()
+            "su formato o alguna de sus opciones no se admite; las texturas son PNG, JPEG, BMP o TGA".to_string()
+        }
+        E::IoError(e)
+            if matches!(
+                e.kind(),
+                std::io::ErrorKind::UnexpectedEof | std::io::ErrorKind::InvalidData
+            ) =>
+        {
+            "la imagen está dañada o incompleta".to_string()
         }
         E::IoError(e) => describe_io(e),
         _ => "la imagen está dañada o incompleta".to_string(),
@@ -435,6 +458,45 @@ fn png_compressed_bytes(bytes: &[u8]) -> Result<u64, &'static str> {
         at = at.saturating_add(12).saturating_add(length as usize);
     }
     Err("el PNG está cortado: le falta su fragmento final IEND")
+}
+
+/// Revisa que un BMP mide lo que dice su cabecera (el tamaño del archivo,
+/// y el principio de los píxeles dentro de él).
+fn check_bmp_complete(bytes: &[u8]) -> Result<(), &'static str> {
+    const CUT: &str = "el BMP está cortado: mide menos de lo que dice su cabecera";
+    let word = |at: usize| {
+        bytes
+            .get(at..at + 4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
+    };
+    let (Some(size), Some(offset)) = (word(2), word(10)) else {
+        return Err(CUT);
+    };
+    if bytes.len() < size || bytes.len() <= offset {
+        return Err(CUT);
+    }
+    Ok(())
+}
+
+/// Revisa que un TGA sin comprimir trae todos sus píxeles (el de RLE lo
+/// revisa el decodificador al leerlo).
+fn check_tga_complete(bytes: &[u8]) -> Result<(), &'static str> {
+    const CUT: &str = "el TGA está cortado: le faltan píxeles";
+    let Some(h) = bytes.get(..18) else {
+        return Err(CUT);
+    };
+    let le = |at: usize| usize::from(u16::from_le_bytes([h[at], h[at + 1]]));
+    let (id, colour_map, kind) = (usize::from(h[0]), h[1], h[2]);
+    let map = if colour_map == 1 {
+        le(5) * usize::from(h[7]).div_ceil(8)
+    } else {
+        0
+    };
+    let pixels = le(12) * le(14) * usize::from(h[16]).div_ceil(8);
+    if matches!(kind, 1..=3) && bytes.len() < 18 + id + map + pixels {
+        return Err(CUT);
+    }
+    Ok(())
 }
 
 /// Revisa que un JPEG llega a su marca final (EOI): recorre los segmentos

@@ -213,7 +213,7 @@ impl MipMap {
 /// `r g b` de su material.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Texture {
-    /// Una imagen (PNG o JPEG) con su filtro, su manejo del borde y cuántas
+    /// Una imagen (PNG, JPEG, BMP o TGA) con su filtro, su manejo del borde y cuántas
     /// veces se repite por unidad de `(u, v)`.
     Image {
         /// La imagen y sus mipmaps.
