@@ -278,6 +278,10 @@ fn d2_el_piloto_cuenta_las_luces_a_menos_de_3_veces() {
         }
         let real = counting.rays.get() as f64 / (camera.width * camera.height) as f64;
         let ratio = pilot.rays_per_sample / real;
+        eprintln!(
+            "{name}: piloto {:.1}, real {real:.1} rayos por muestra",
+            pilot.rays_per_sample
+        );
         assert!(
             (1.0 / 3.0..=3.0).contains(&ratio),
             "{name}: el piloto estima {:.1} rayos por muestra y son {real:.1}",
@@ -492,7 +496,8 @@ fn d9_una_ruta_con_espacios_va_entre_comillas() {
 
 #[test]
 fn d10_un_obj_con_bom_se_lee_entero() {
-    let obj = format!("\u{feff}{CUBE}");
+    // Sin comentario al principio: la marca va pegada a la primera «v».
+    let obj = "\u{feff}v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
     let text = scene("mesh 1 cubo.obj");
     let files: &[(&str, &[u8])] = &[("e.txt", text.as_bytes()), ("cubo.obj", obj.as_bytes())];
     let (out, _) = program("bom", files, &["e.txt", "-o", "salida.png"]);
