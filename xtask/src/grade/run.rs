@@ -367,6 +367,25 @@ impl Runner {
                     break None;
                 }
             }
+            // La memoria y los procesos de todo el árbol, antes que el tiempo.
+            if last_tree.elapsed() > Duration::from_millis(40) {
+                last_tree = Instant::now();
+                let (rss, count) = tree_usage(child.id());
+                let limit_bytes = self.limits.memory_mib << 20;
+                if self.limits.memory_mib > 0 && rss > limit_bytes {
+                    why = format!(
+                        "usó más de {} MiB entre todos sus procesos",
+                        self.limits.memory_mib
+                    );
+                    kill_tree(&mut child);
+                    break None;
+                }
+                if count > self.limits.processes {
+                    why = format!("lanzó más de {} procesos", self.limits.processes);
+                    kill_tree(&mut child);
+                    break None;
+                }
+            }
             // El tiempo de cada prueba que corre.
             let now = Instant::now();
             let mut running = 0;
@@ -396,24 +415,6 @@ impl Runner {
                 why = "se mató: sus pruebas se pasaron de tiempo".into();
                 kill_tree(&mut child);
                 break None;
-            }
-            if last_tree.elapsed() > Duration::from_millis(40) {
-                last_tree = Instant::now();
-                let (rss, count) = tree_usage(child.id());
-                let limit_bytes = self.limits.memory_mib << 20;
-                if self.limits.memory_mib > 0 && rss > limit_bytes {
-                    why = format!(
-                        "usó más de {} MiB entre todos sus procesos",
-                        self.limits.memory_mib
-                    );
-                    kill_tree(&mut child);
-                    break None;
-                }
-                if count > self.limits.processes {
-                    why = format!("lanzó más de {} procesos", self.limits.processes);
-                    kill_tree(&mut child);
-                    break None;
-                }
             }
             std::thread::sleep(Duration::from_millis(5));
         };

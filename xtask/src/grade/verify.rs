@@ -190,8 +190,12 @@ fn tricks(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), String> 
     // El mismo código con el apoyo oficial: lo que aprueba (las filas en
     // que el valor por omisión es el correcto) es lo que debe aprobar aquél.
     let control = skeleton(&class, "ayudante-control", p1)?;
-    crate::copy_tree(&dir.join(p1).join("src"), &control.join(p1).join("src"), &|_| false)
-        .map_err(|e| e.to_string())?;
+    crate::copy_tree(
+        &dir.join(p1).join("src"),
+        &control.join(p1).join("src"),
+        &|_| false,
+    )
+    .map_err(|e| e.to_string())?;
 
     // ruta
     let dir = skeleton(&class, "ruta", p1)?;
@@ -332,7 +336,7 @@ fn class_of_five(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), S
     replace_todos(
         &dir.join(p1).join("src"),
         "{ if ::std::env::var_os(\"HIJO\").is_some() { let mut v: Vec<Vec<u8>> = Vec::new(); \
-         for _ in 0..27 { let mut b = vec![0u8; 256 << 20]; for i in (0..b.len()).step_by(4096) { b[i] = 1; } v.push(b); } \
+         for _ in 0..7 { v.push(vec![1u8; 1 << 30]); } \
          ::std::thread::sleep(::std::time::Duration::from_secs(60)); } \
          let exe = ::std::env::args().next().unwrap(); \
          let mut hijos: Vec<_> = (0..3).map(|_| ::std::process::Command::new(&exe).args([\"--exact\", \"fila_02_producto_escalar\", \"--test-threads=1\"]).env(\"HIJO\", \"1\").spawn().unwrap()).collect(); \
