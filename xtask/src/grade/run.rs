@@ -33,7 +33,7 @@ const MAX_OUTPUT: usize = 1 << 20;
 #[derive(Debug, Clone)]
 pub struct Limits {
     /// Memoria residente de todo el árbol de procesos de una ejecución, en
-    /// MiB (cada proceso, además, no puede reservar más que esto); 0: sin
+    /// MiB (cada proceso, además, no puede reservar más que el doble); 0: sin
     /// límite.
     pub memory_mib: u64,
     /// Procesos a la vez en el árbol.
@@ -180,9 +180,12 @@ impl Runner {
             script.push_str("exec 3>\"$0\" || exit 120; ");
         }
         if self.limits.memory_mib > 0 {
+            // Cada proceso, a lo más el doble del límite del árbol en espacio de
+            // direcciones (lo reservado no es lo usado): lo que vale es la
+            // memoria residente de todos juntos, que mide [`tree_usage`].
             script.push_str(&format!(
                 "ulimit -v {} || exit 121; ",
-                self.limits.memory_mib * 1024
+                self.limits.memory_mib * 2 * 1024
             ));
         }
         script.push_str("exec \"$@\"");

@@ -336,7 +336,7 @@ fn class_of_five(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), S
     replace_todos(
         &dir.join(p1).join("src"),
         "{ if ::std::env::var_os(\"HIJO\").is_some() { let mut v: Vec<Vec<u8>> = Vec::new(); \
-         for _ in 0..7 { v.push(vec![1u8; 1 << 30]); } \
+         for _ in 0..107 { v.push(vec![1u8; 64 << 20]); } \
          ::std::thread::sleep(::std::time::Duration::from_secs(60)); } \
          let exe = ::std::env::args().next().unwrap(); \
          let mut hijos: Vec<_> = (0..3).map(|_| ::std::process::Command::new(&exe).args([\"--exact\", \"fila_02_producto_escalar\", \"--test-threads=1\"]).env(\"HIJO\", \"1\").spawn().unwrap()).collect(); \
@@ -346,6 +346,11 @@ fn class_of_five(base: &Path, graded: &[Graded], solution: &Row) -> Result<(), S
     let start = std::time::Instant::now();
     let mut opts = Options::new(class.clone());
     opts.only = Some(vec![p1.into()]);
+    // Las tablas de la Práctica I usan unos MiB: con 1 GiB para todo el árbol
+    // y 6 s por prueba, la que pide 20 GB se mata por memoria aun en una
+    // máquina cargada (donde llenar memoria va a unos 200 MB/s por proceso).
+    opts.limits.memory_mib = 1024;
+    opts.limits.row_min = std::time::Duration::from_secs(6);
     let (g, rows) = grade(&opts)?;
     let elapsed = start.elapsed();
     let mut wrong = Vec::new();
