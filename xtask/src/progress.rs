@@ -224,9 +224,10 @@ fn build_tables(
     }
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
     let mut cmd = Command::new(cargo);
+    // `build --test`: compila los ejecutables de las pruebas (como `test
+    // --no-run`) y sigue con los demás aunque uno no compile.
     cmd.current_dir(dir).args([
-        "test",
-        "--no-run",
+        "build",
         "--keep-going",
         "--message-format=json-diagnostic-short",
     ]);
