@@ -266,7 +266,7 @@ fn build_tables(
             }
         } else if line.starts_with("{\"reason\":\"compiler-message\"") && !errors.contains_key(*c) {
             let rendered = json_string(line, "\"rendered\":\"").unwrap_or_default();
-            if rendered.contains("error") && !rendered.starts_with("warning") {
+            if json_string(line, "\"level\":\"").as_deref() == Some("error") {
                 errors.insert(c.to_string(), rendered.trim().to_string());
             }
         }
