@@ -533,6 +533,12 @@ fn vigilar(dir: &Path, hints: &[Region]) -> Result<(), String> {
             return Ok(());
         };
         println!("== {label} ({crate_name}); vigilando {crate_name}/src (Ctrl-C para salir)\n");
+        let next = hints.iter().find(|r| {
+            r.crate_name == crate_name
+                && anchored_regions(&dir.join(crate_name))
+                    .iter()
+                    .any(|(_, n, code)| *n == r.name && still_open(code))
+        });
         if exes.is_empty() {
             let (_, errors) = build_tables(dir, &[crate_name]);
             let error = errors.get(crate_name).cloned().unwrap_or_default();
@@ -541,14 +547,18 @@ fn vigilar(dir: &Path, hints: &[Region]) -> Result<(), String> {
                 error.lines().take(12).collect::<Vec<_>>().join("\n")
             );
         } else {
-            println!("{}", first_failure_text(dir, crate_name, &exes));
+            // Primero la prueba de la región por escribir (la primera que
+            // nombra el manifiesto): la falla que se ve es la de esa región.
+            let first_test = next.and_then(|r| {
+                r.tests
+                    .split(|c: char| !(c.is_alphanumeric() || c == '_' || c == ':'))
+                    .find(|w| w.starts_with("fila_") || w.contains("::"))
+                    .map(str::to_string)
+            });
+            let text = first_failure_text(dir, crate_name, &exes, first_test.as_deref());
+            println!("{text}");
         }
-        if let Some(region) = hints.iter().find(|r| {
-            r.crate_name == crate_name
-                && anchored_regions(&dir.join(crate_name))
-                    .iter()
-                    .any(|(_, n, code)| *n == r.name && still_open(code))
-        }) {
+        if let Some(region) = next {
             println!(
                 "\nLa siguiente región por escribir: «{}» ({}), en {crate_name}/{}. Pistas: `cargo xtask pista {}`.",
                 region.name, region.functions, region.file, region.name
@@ -562,13 +572,27 @@ fn vigilar(dir: &Path, hints: &[Region]) -> Result<(), String> {
     }
 }
 
-/// El mensaje de la primera prueba que falla (en orden de nombre), tal como
-/// lo imprime la prueba.
-fn first_failure_text(dir: &Path, crate_name: &str, exes: &[PathBuf]) -> String {
-    for exe in exes {
+/// El mensaje de la primera prueba que falla, tal como lo imprime la prueba:
+/// primero entre las que deja pasar `first` (la prueba de la región por
+/// escribir), luego entre todas, en orden de nombre.
+fn first_failure_text(
+    dir: &Path,
+    crate_name: &str,
+    exes: &[PathBuf],
+    first: Option<&str>,
+) -> String {
+    let filters: Vec<Option<&str>> = match first {
+        Some(f) => vec![Some(f), None],
+        None => vec![None],
+    };
+    let runs = filters
+        .iter()
+        .flat_map(|f| exes.iter().map(move |e| (e, *f)));
+    for (exe, filter) in runs {
         let Ok(out) = Command::new(exe)
             .current_dir(dir.join(crate_name))
             .args(["--color", "never", "--test-threads", "1"])
+            .args(filter)
             .env("RUST_BACKTRACE", "0")
             .env("INSTA_UPDATE", "no")
             .stdin(Stdio::null())
