@@ -33,7 +33,7 @@ const MAX_OUTPUT: usize = 1 << 20;
 #[derive(Debug, Clone)]
 pub struct Limits {
     /// Memoria residente de todo el árbol de procesos de una ejecución, en
-    /// MiB (cada proceso, además, no puede reservar más que esto); 0: sin
+    /// MiB (cada proceso, además, no puede reservar más que el doble); 0: sin
     /// límite.
     pub memory_mib: u64,
     /// Procesos a la vez en el árbol.
@@ -180,9 +180,12 @@ impl Runner {
             script.push_str("exec 3>\"$0\" || exit 120; ");
         }
         if self.limits.memory_mib > 0 {
+            // Cada proceso, a lo más el doble del límite del árbol en espacio de
+            // direcciones (lo reservado no es lo usado): lo que vale es la
+            // memoria residente de todos juntos, que mide [`tree_usage`].
             script.push_str(&format!(
                 "ulimit -v {} || exit 121; ",
-                self.limits.memory_mib * 1024
+                self.limits.memory_mib * 2 * 1024
             ));
         }
         script.push_str("exec \"$@\"");
@@ -367,6 +370,25 @@ impl Runner {
                     break None;
                 }
             }
+            // La memoria y los procesos de todo el árbol, antes que el tiempo.
+            if last_tree.elapsed() > Duration::from_millis(40) {
+                last_tree = Instant::now();
+                let (rss, count) = tree_usage(child.id());
+                let limit_bytes = self.limits.memory_mib << 20;
+                if self.limits.memory_mib > 0 && rss > limit_bytes {
+                    why = format!(
+                        "usó más de {} MiB entre todos sus procesos",
+                        self.limits.memory_mib
+                    );
+                    kill_tree(&mut child);
+                    break None;
+                }
+                if count > self.limits.processes {
+                    why = format!("lanzó más de {} procesos", self.limits.processes);
+                    kill_tree(&mut child);
+                    break None;
+                }
+            }
             // El tiempo de cada prueba que corre.
             let now = Instant::now();
             let mut running = 0;
@@ -396,24 +418,6 @@ impl Runner {
                 why = "se mató: sus pruebas se pasaron de tiempo".into();
                 kill_tree(&mut child);
                 break None;
-            }
-            if last_tree.elapsed() > Duration::from_millis(40) {
-                last_tree = Instant::now();
-                let (rss, count) = tree_usage(child.id());
-                let limit_bytes = self.limits.memory_mib << 20;
-                if self.limits.memory_mib > 0 && rss > limit_bytes {
-                    why = format!(
-                        "usó más de {} MiB entre todos sus procesos",
-                        self.limits.memory_mib
-                    );
-                    kill_tree(&mut child);
-                    break None;
-                }
-                if count > self.limits.processes {
-                    why = format!("lanzó más de {} procesos", self.limits.processes);
-                    kill_tree(&mut child);
-                    break None;
-                }
             }
             std::thread::sleep(Duration::from_millis(5));
         };
