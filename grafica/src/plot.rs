@@ -529,9 +529,10 @@ fn draw_panel<DB: DrawingBackend>(
             half_level = true;
         }
     }
-    // Un error 0 (idéntico a la referencia) no cabe en una escala log: esas
-    // marcas van huecas sobre el borde de abajo, con su etiqueta.
-    let floor = y_range.start * 1.12;
+    // Un error 0 (idéntico a la referencia) no cabe en una escala log: no
+    // se dibuja (una marca en el borde de abajo se leía como un error de
+    // ese tamaño); la leyenda dice desde qué ajuste cada curva da 0.
+    let mut zeros: Vec<String> = Vec::new();
     for (index, &(method, style)) in series(panel).iter().enumerate() {
         let curve: Vec<&Point> = points
             .iter()
@@ -547,24 +548,23 @@ fn draw_panel<DB: DrawingBackend>(
             .map(|p| (p.time_ms, metric.value(p)))
             .collect();
         chart.draw_series(LineSeries::new(line, style.0.stroke_width(2)))?;
-        let mut zero_labelled = false;
+        if let Some(first) = curve.iter().find(|p| metric.value(p) == 0.0) {
+            zeros.push(format!(
+                "{method}: error 0 (igual a la referencia) desde {}; no cabe en la escala log",
+                short(&first.setting)
+            ));
+        }
         for p in &curve {
             let v = metric.value(p);
-            let at = to_local(chart.backend_coord(&(p.time_ms, if v > 0.0 { v } else { floor })));
-            style.draw(area, at, v > 0.0)?;
+            if v <= 0.0 {
+                continue;
+            }
+            let at = to_local(chart.backend_coord(&(p.time_ms, v)));
+            style.draw(area, at, true)?;
             if p.is_default {
                 area.draw(&Circle::new(at, 9, BLACK.stroke_width(2)))?;
             }
-            // Los renders con error 0 se amontonan abajo: sólo el primero
-            // de cada curva lleva etiqueta, «3…» (de ahí en adelante, 0).
-            let text = if v > 0.0 {
-                short(&p.setting)
-            } else if !zero_labelled {
-                zero_labelled = true;
-                format!("{}…", short(&p.setting))
-            } else {
-                continue;
-            };
+            let text = short(&p.setting);
             let offset = side(index).offset(text.chars().count());
             area.draw(&Text::new(
                 text,
@@ -581,12 +581,7 @@ fn draw_panel<DB: DrawingBackend>(
         };
         entries.push((format!("por omisión ({what})"), None, ""));
     }
-    draw_legend(
-        legend,
-        &entries,
-        points.iter().any(|p| metric.value(p) == 0.0),
-        half_level,
-    )
+    draw_legend(legend, &entries, &zeros, half_level)
 }
 
 /// La leyenda de una fila: una marca, el nombre de la curva (en dos líneas
@@ -594,7 +589,7 @@ fn draw_panel<DB: DrawingBackend>(
 fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     entries: &[(String, Option<Style>, &'static str)],
-    zeros: bool,
+    zeros: &[String],
     half_level: bool,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let font = ("sans-serif", 12);
@@ -622,13 +617,11 @@ fn draw_legend<DB: DrawingBackend>(
         }
         y += 6;
     }
-    let mut notes = Vec::new();
+    let mut notes: Vec<&str> = Vec::new();
     if half_level {
         notes.push("línea gris: ½ nivel, el error que ya no se ve en 8 bits");
     }
-    if zeros {
-        notes.push("marca hueca abajo: error 0, igual a la referencia («3…»: de ahí en adelante)");
-    }
+    notes.extend(zeros.iter().map(String::as_str));
     for note in notes {
         for line in wrap(note, 30) {
             area.draw(&Text::new(line, (6, y), small.clone()))?;
