@@ -794,6 +794,104 @@ pub fn dangling_names(root: &Path, page: &Path, text: &str, ids: &[String]) -> V
     problems
 }
 
+/// El identificador que mdBook da a un título: en minúsculas, sin
+/// puntuación, con guiones por espacios («Capítulo 4 — Temas adicionales»
+/// → `capítulo-4--temas-adicionales`).
+fn heading_id(title: &str) -> String {
+    title
+        .trim()
+        .chars()
+        .filter_map(|c| {
+            if c.is_whitespace() {
+                Some('-')
+            } else if c.is_alphanumeric() || c == '_' || c == '-' {
+                Some(c.to_lowercase().next().unwrap_or(c))
+            } else {
+                None
+            }
+        })
+        .collect()
+}
+
+/// Los identificadores de los títulos de una página del libro (con los del
+/// README que incluye, si es un capítulo generado).
+fn page_anchors(root: &Path, page: &Path) -> Vec<String> {
+    let Ok(mut text) = fs::read_to_string(page) else {
+        return Vec::new();
+    };
+    for crate_name in CHAPTERS {
+        if text.contains(&format!("{GENERATED}/{crate_name}.md")) {
+            text.push_str(
+                &fs::read_to_string(root.join(crate_name).join("README.md")).unwrap_or_default(),
+            );
+        }
+    }
+    let mut fence = false;
+    let mut ids = Vec::new();
+    for line in text.lines() {
+        if line.trim_start().starts_with("```") {
+            fence = !fence;
+            continue;
+        }
+        if !fence && line.starts_with('#') {
+            let title = line.trim_start_matches('#');
+            // Sin el código ni los enlaces de rustdoc: mdBook usa el texto.
+            let plain: String = chapter(title).replace('`', "");
+            ids.push(heading_id(&plain));
+        }
+    }
+    ids
+}
+
+/// Los enlaces a un título de otra página (`erratas.md#capítulo-4…`) o de
+/// la misma (`#fe-de-erratas`) que no existe.
+pub fn dangling_anchors(root: &Path, page: &Path, text: &str) -> Vec<String> {
+    let mut problems = Vec::new();
+    let mut fence = false;
+    for line in text.lines() {
+        if line.trim_start().starts_with("```") {
+            fence = !fence;
+            continue;
+        }
+        if fence {
+            continue;
+        }
+        let mut rest = line;
+        while let Some(k) = rest.find("](") {
+            let after = &rest[k + 2..];
+            rest = after;
+            let Some(end) = after.find(')') else { continue };
+            let target = &after[..end];
+            let Some((file, anchor)) = target.split_once('#') else {
+                continue;
+            };
+            if target.contains("://")
+                || anchor.is_empty()
+                || !(file.is_empty() || file.ends_with(".md"))
+            {
+                continue;
+            }
+            let dir = page.parent().unwrap_or(root);
+            let target_page = if file.is_empty() {
+                page.to_path_buf()
+            } else {
+                dir.join(file)
+            };
+            // En un README, `../docs/libro/x.md` es la página del libro.
+            let anchors = page_anchors(root, &target_page);
+            if anchors.is_empty() {
+                continue; // la página que no existe ya la cuenta `dangling_names`
+            }
+            if !anchors.iter().any(|a| a == anchor) {
+                problems.push(format!(
+                    "enlaza `{target}`: esa página no tiene el título «#{anchor}»"
+                ));
+            }
+        }
+    }
+    problems
+}
+
 /// Lo que nombran todas las páginas y no existe (vacío si todo existe).
 pub fn dangling_report(root: &Path) -> Vec<String> {
     let ids = errata_ids(root);
@@ -802,7 +900,9 @@ pub fn dangling_report(root: &Path) -> Vec<String> {
         let Ok(text) = fs::read_to_string(&page) else {
             continue;
         };
-        for p in dangling_names(root, &page, &text, &ids) {
+        let mut found = dangling_names(root, &page, &text, &ids);
+        found.extend(dangling_anchors(root, &page, &text));
+        for p in found {
             let shown = page.strip_prefix(root).unwrap_or(&page);
             problems.push(format!("{}: {p}", shown.display()));
         }
@@ -940,6 +1040,15 @@ mod tests {
         assert!(problems[1].contains("nada.md"));
         assert!(problems[2].contains("C4-99"));
         assert!(problems[3].contains("§"));
+        // Los títulos: el de la fe de erratas existe, el otro no; y los de
+        // un capítulo generado salen de su README.
+        let links = "[a](../docs/libro/erratas.md#capítulo-4--temas-adicionales) \
+                     [b](../docs/libro/erratas.md#capítulo-5) \
+                     [c](../docs/libro/practicas/tema1-mallas.md#tabla-411) \
+                     [d](#fe-de-erratas)";
+        let anchors = dangling_anchors(&root, &page, links);
+        assert_eq!(anchors.len(), 1, "{anchors:?}");
+        assert!(anchors[0].contains("#capítulo-5"));
     }
 
     #[test]
