@@ -1020,6 +1020,20 @@ mod tests {
             }
         }
         assert!(quotes > 0, "ninguna página cita sus datos");
+        // Una línea que empieza con `<!--` es un bloque de HTML para
+        // Markdown: el número se pegaba a la palabra anterior («a364»).
+        for page in quote_pages(&root) {
+            let text = fs::read_to_string(&page).unwrap();
+            for (k, line) in text.lines().enumerate() {
+                if line.trim_start().starts_with(QUOTE_OPEN) {
+                    stale.push(format!(
+                        "{}:{}: una marca al principio de la línea (súbele la palabra anterior)",
+                        page.display(),
+                        k + 1
+                    ));
+                }
+            }
+        }
         assert!(
             stale.is_empty(),
             "números que no dicen lo que sus datos (corre `cargo xtask libro`):\n{}",
