@@ -203,3 +203,13 @@ impl Obvhs {
             .then_some(hit.t)
     }
 }
+
+/// Los segundos de procesador que lleva este hilo (el primer campo de
+/// `/proc/thread-self/schedstat`, en nanosegundos), o `None` fuera de
+/// Linux: en una máquina compartida no cuenta el tiempo que el hilo
+/// esperó a que otro proceso soltara el núcleo.
+pub fn thread_cpu_s() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
+    Some(ns / 1e9)
+}

@@ -49,6 +49,27 @@ fn main() -> ExitCode {
         }
     };
 
+    // El mundo rápido (issue 20) sobre la misma escena: construcción, rayos
+    // por segundo y, en uno de cada 16 rayos, si da exactamente el mismo
+    // choque que el programa final.
+    let start = Instant::now();
+    let fast = rapido::FastWorld::new(raytracer::MeshWorld::new(&scene));
+    let fast_build_s = start.elapsed().as_secs_f64();
+    let mut fast_hits = 0u64;
+    let start = Instant::now();
+    rays_of(&mut |mut r| fast_hits += u64::from(fast.closest_hit(&mut r).is_some()));
+    let fast_s = start.elapsed().as_secs_f64();
+    let (mut fast_same, mut fast_compared, mut k) = (0u64, 0u64, 0u64);
+    rays_of(&mut |r| {
+        k += 1;
+        if k % 16 != 0 {
+            return;
+        }
+        fast_compared += 1;
+        let (mut a, mut b) = (r, r);
+        fast_same += u64::from(world.closest_hit(&mut a) == fast.closest_hit(&mut b) && a == b);
+    });
+
     // obvhs sobre los triángulos de las mallas (sin esferas ni planos), con
     // los mismos rayos: construcción (sin el paso de nuestros triángulos a
     // los suyos), rayos por segundo y cuántos rayos dan lo mismo.
@@ -88,6 +109,13 @@ fn main() -> ExitCode {
     println!("choques={hits}");
     println!("trazado_s={trace_s:.3}");
     println!("mrayos_s={:.3}", rays as f64 / trace_s / 1e6);
+    println!("rapido_construccion_s={fast_build_s:.3}");
+    println!("rapido_choques={fast_hits}");
+    println!("rapido_mrayos_s={:.3}", rays as f64 / fast_s / 1e6);
+    println!(
+        "rapido_iguales_pct={:.3}",
+        100.0 * fast_same as f64 / fast_compared.max(1) as f64
+    );
     println!("obvhs_construccion_s={obvhs_build_s:.3}");
     println!("obvhs_choques={obvhs_hits}");
     println!("obvhs_mrayos_s={:.3}", rays as f64 / obvhs_s / 1e6);

@@ -1,0 +1,344 @@
+#![doc = include_str!("../README.md")]
+
+mod bvh4;
+mod small;
+mod watertight;
+
+pub use bvh4::Bvh4;
+
+use bvh4::{Box32, RaySlabs};
+use small::Spheres;
+use tema4_estructuras::{
+    BVH_THRESHOLD, Hit, Material, MeshWorld, Object3D, Primitive, Ray, Shape, TriangleHit, World,
+    bounded_count, primitives,
+};
+use watertight::Sheared;
+
+/// Un triángulo de malla tal como lo prueba la BVH: sus vértices y su clave
+/// (`objeto << 32 | triángulo`); `other` es el índice en `FastWorld::others`
+/// si la primitiva no es un triángulo de malla (una esfera, un triángulo
+/// suelto), o `u32::MAX`.
+#[derive(Debug, Clone, Copy)]
+struct Leaf {
+    v: [[f64; 3]; 3],
+    key: u64,
+    other: u32,
+}
+
+/// Las primitivas acotadas en el orden de las hojas, y la BVH.
+#[derive(Debug)]
+struct Tree {
+    bvh: Bvh4,
+    leaves: Vec<Leaf>,
+    others: Vec<Primitive>,
+}
+
+/// El mundo listo para renderizar (ver el README del *crate*): los mismos
+/// choques que [`tema4_estructuras::StructuredWorld::auto`], con menos
+/// trabajo por rayo.
+#[derive(Debug)]
+pub struct FastWorld<'a> {
+    /// El mundo de la escena: los objetos, las mallas y los materiales.
+    pub brute: MeshWorld<'a>,
+    /// Lo que se prueba siempre, en el orden de la escena: todas las
+    /// primitivas si son pocas; si no, lo que no tiene caja (los planos).
+    list: Vec<Primitive>,
+    /// Las esferas de `list`, en estructura de arreglos (para el descarte).
+    spheres: Spheres,
+    /// La BVH, si hay al menos [`BVH_THRESHOLD`] primitivas acotadas.
+    tree: Option<Tree>,
+    /// Sin árbol y con triángulos o mallas: responde el mundo de la escena
+    /// tal cual, como [`tema4_estructuras::StructuredWorld`] sin estructura
+    /// (su prueba de la caja de cada malla no se agranda, y un rayo justo a
+    /// un vértice en una cara de esa caja puede no tocarla: ver el informe
+    /// del issue 20).
+    delegate: bool,
+}
+
+/// El siguiente número de punto flotante hacia +∞ (para `t ≥ 0` finito).
+fn next_up(t: f64) -> f64 {
+    if t.is_finite() && t >= 0.0 {
+        f64::from_bits(t.to_bits() + 1)
+    } else {
+        t
+    }
+}
+
+/// La regla de empate de la fuerza bruta como un orden: gana la distancia
+/// menor y, a la misma distancia, la clave menor. `limit(key)` es la
+/// distancia que debe tener una primitiva de clave `key` para ganar.
+#[derive(Debug, Clone, Copy)]
+struct Closest {
+    t: f64,
+    key: u64,
+    hit: Option<TriangleHit>,
+}
+
+impl Closest {
+    #[inline(always)]
+    fn limit(&self, key: u64) -> f64 {
+        if key < self.key {
+            next_up(self.t)
+        } else {
+            self.t
+        }
+    }
+
+    #[inline(always)]
+    fn take(&mut self, key: u64, h: Option<TriangleHit>) -> f64 {
+        if let Some(h) = h {
+            self.t = h.t;
+            self.key = key;
+            self.hit = Some(h);
+        }
+        self.t
+    }
+}
+
+/// La intersección de una primitiva con la prueba de la fuerza bruta, con
+/// el rayo acotado a `limit`.
+#[inline(always)]
+fn probe(p: &Primitive, ray: &Ray, limit: f64) -> Option<TriangleHit> {
+    p.intersect(&Ray {
+        distance: limit,
+        ..*ray
+    })
+}
+
+impl<'a> FastWorld<'a> {
+    /// El mundo de `brute`, con la BVH si tiene al menos [`BVH_THRESHOLD`]
+    /// primitivas acotadas (como [`tema4_estructuras::Structure::for_count`]).
+    pub fn new(brute: MeshWorld<'a>) -> FastWorld<'a> {
+        let tree = bounded_count(&brute) >= BVH_THRESHOLD;
+        FastWorld::with_tree(brute, tree)
+    }
+
+    /// El mundo de `brute`, con la BVH si `tree` (para las pruebas: con
+    /// pocas primitivas, [`FastWorld::new`] no la usa).
+    pub fn with_tree(brute: MeshWorld<'a>, tree: bool) -> FastWorld<'a> {
+        let all = primitives(&brute);
+        let (list, tree) = if tree {
+            let (tree, unbounded) = Self::tree(all);
+            (unbounded, Some(tree))
+        } else {
+            (all, None)
+        };
+        let delegate = tree.is_none() && !(brute.triangles.is_empty() && brute.meshes.is_empty());
+        FastWorld {
+            delegate,
+            spheres: Spheres::new(&list),
+            brute,
+            list,
+            tree,
+        }
+    }
+
+    /// Separa lo acotado (al árbol) de lo que no lo está (se prueba
+    /// siempre), como el tema 4.4: un triángulo sin ninguna coordenada que
+    /// sea número nunca se toca y se queda fuera. Una caja fuera del rango
+    /// de `f32` también se prueba siempre.
+    fn tree(all: Vec<Primitive>) -> (Tree, Vec<Primitive>) {
+        use rayon::prelude::*;
+        let boxes: Vec<_> = all.par_iter().map(|p| p.bounds()).collect();
+        let (mut bounded, mut unbounded) = (Vec::with_capacity(all.len()), Vec::new());
+        let mut kept = Vec::with_capacity(all.len());
+        for (p, b) in all.into_iter().zip(boxes) {
+            let small = b.lo.max_abs().max(b.hi.max_abs()) < 1e30;
+            if b.is_finite() && small {
+                bounded.push(p);
+                kept.push(Box32::outward(&b));
+            } else if !matches!(p.shape, Shape::Mesh(_) | Shape::Loose(_)) || !b.is_empty() {
+                unbounded.push(p);
+            }
+        }
+        let bvh = Bvh4::build(&kept);
+        drop(kept);
+        let mut others = Vec::new();
+        let leaves = bvh
+            .order
+            .iter()
+            .map(|&i| {
+                let p = bounded[i as usize];
+                match p.shape {
+                    Shape::Mesh(v) => Leaf {
+                        v: v.map(|q| [q.x, q.y, q.z]),
+                        key: p.key,
+                        other: u32::MAX,
+                    },
+                    _ => {
+                        others.push(p);
+                        Leaf {
+                            v: [[0.0; 3]; 3],
+                            key: p.key,
+                            other: (others.len() - 1) as u32,
+                        }
+                    }
+                }
+            })
+            .collect();
+        (
+            Tree {
+                bvh,
+                leaves,
+                others,
+            },
+            unbounded,
+        )
+    }
+
+    /// Los bytes de la estructura (primitivas copiadas y árbol).
+    pub fn memory_bytes(&self) -> usize {
+        self.list.len() * std::mem::size_of::<Primitive>()
+            + self.spheres.memory_bytes()
+            + self.tree.as_ref().map_or(0, |t| {
+                t.bvh.memory_bytes()
+                    + t.leaves.len() * std::mem::size_of::<Leaf>()
+                    + t.others.len() * std::mem::size_of::<Primitive>()
+            })
+    }
+
+    /// `true` si usa la BVH.
+    pub fn has_tree(&self) -> bool {
+        self.tree.is_some()
+    }
+
+    /// El material del objeto `object` (los objetos de la escena, luego los
+    /// triángulos sueltos, luego las mallas).
+    fn material_of(&self, object: usize) -> usize {
+        let w = &self.brute;
+        let n = w.base.objects.len();
+        let t = n + w.triangles.len();
+        match object {
+            o if o < n => w.base.objects[o].material(),
+            o if o < t => w.triangles[o - n].material,
+            o => w.meshes[o - t].material,
+        }
+    }
+
+    /// El [`Hit`] que arma el mundo de la escena para el choque `h` con la
+    /// primitiva de clave `key`.
+    fn resolve(&self, ray: &Ray, key: u64, h: TriangleHit) -> Hit {
+        let w = &self.brute;
+        let object = (key >> 32) as usize;
+        let n = w.base.objects.len();
+        let t = n + w.triangles.len();
+        let at = ray.point_at(h.t);
+        if object >= t {
+            return w.meshes[object - t].hit(ray, key as u32 as usize, h, object);
+        }
+        let (normal, material) = if object < n {
+            let o = &w.base.objects[object];
+            (o.get_normal(at), o.material())
+        } else {
+            let tr = &w.triangles[object - n];
+            (tr.get_normal(at), tr.material)
+        };
+        let mut hit = Hit::new(h.t, at, normal, object, material);
+        if object >= n {
+            hit.uv = [h.u, h.v]; // las baricéntricas, como el mundo de la escena
+        }
+        hit
+    }
+
+    /// El mejor choque de la lista que se prueba siempre.
+    #[inline]
+    fn closest_in_list(&self, ray: &Ray, best: &mut Closest) {
+        let skip = self.spheres.misses(ray);
+        for (i, p) in self.list.iter().enumerate() {
+            if skip & (1 << (i & 63)) != 0 && i < 64 {
+                continue;
+            }
+            let limit = best.limit(p.key);
+            best.take(p.key, probe(p, ray, limit));
+        }
+    }
+}
+
+impl World for FastWorld<'_> {
+    fn materials(&self) -> &[Material] {
+        self.brute.materials()
+    }
+
+    fn material_at(&self, hit: &Hit) -> Material {
+        self.brute.material_at(hit)
+    }
+
+    fn closest_hit(&self, ray: &mut Ray) -> Option<Hit> {
+        if self.delegate {
+            return self.brute.closest_hit(ray);
+        }
+        let mut best = Closest {
+            t: ray.distance,
+            key: 0,
+            hit: None,
+        };
+        let r: &Ray = ray;
+        self.closest_in_list(r, &mut best);
+        if let Some(tree) = &self.tree {
+            let slabs = RaySlabs::new(r);
+            let sheared = Sheared::new(r);
+            tree.bvh.closest(&slabs, best.t, |i| {
+                let leaf = &tree.leaves[i];
+                let limit = best.limit(leaf.key);
+                let h = if leaf.other == u32::MAX {
+                    sheared.intersect(&leaf.v, limit)
+                } else {
+                    probe(&tree.others[leaf.other as usize], r, limit)
+                };
+                best.take(leaf.key, h)
+            });
+        }
+        let h = best.hit?;
+        let hit = self.resolve(ray, best.key, h);
+        ray.distance = h.t;
+        ray.object = Some(hit.object);
+        Some(hit)
+    }
+
+    fn for_each_blocker(&self, ray: &Ray, visit: &mut dyn FnMut(usize) -> bool) {
+        if self.delegate {
+            return self.brute.for_each_blocker(ray, visit);
+        }
+        // Los objetos que ya bloquearon (una malla es un objeto): sin
+        // memoria dinámica hasta el noveno.
+        let mut seen = ([0usize; 8], 0usize, Vec::new());
+        let mut first_time = |object: usize| {
+            let (inline, n, more) = &mut seen;
+            if inline[..(*n).min(8)].contains(&object) || more.contains(&object) {
+                return false;
+            }
+            if *n < 8 {
+                inline[*n] = object;
+            } else {
+                more.push(object);
+            }
+            *n += 1;
+            true
+        };
+        let skip = self.spheres.misses(ray);
+        for (i, p) in self.list.iter().enumerate() {
+            if skip & (1 << (i & 63)) != 0 && i < 64 {
+                continue;
+            }
+            if p.intersect(ray).is_some()
+                && first_time(p.object())
+                && !visit(self.material_of(p.object()))
+            {
+                return;
+            }
+        }
+        let Some(tree) = &self.tree else { return };
+        let slabs = RaySlabs::new(ray);
+        let sheared = Sheared::new(ray);
+        tree.bvh.any(&slabs, ray.distance, |i| {
+            let leaf = &tree.leaves[i];
+            let hit = if leaf.other == u32::MAX {
+                sheared.intersect(&leaf.v, ray.distance).is_some()
+            } else {
+                tree.others[leaf.other as usize].intersect(ray).is_some()
+            };
+            let object = (leaf.key >> 32) as usize;
+            !(hit && first_time(object)) || visit(self.material_of(object))
+        });
+    }
+}
