@@ -113,11 +113,15 @@ fn key_values(program: &Path, args: &[&str], dir: &Path) -> Result<Vec<(String, 
     if !output.status.success() {
         return Err(format!("{} {}: falló", program.display(), args.join(" ")));
     }
-    Ok(String::from_utf8_lossy(&output.stdout)
-        .lines()
+    Ok(parse_key_values(&String::from_utf8_lossy(&output.stdout)))
+}
+
+/// Las líneas `clave=valor` de un texto, las que tienen un número.
+fn parse_key_values(text: &str) -> Vec<(String, f64)> {
+    text.lines()
         .filter_map(|l| l.split_once('='))
         .filter_map(|(k, v)| Some((k.to_string(), v.parse().ok()?)))
-        .collect())
+        .collect()
 }
 
 fn value(values: &[(String, f64)], key: &str) -> f64 {
@@ -156,6 +160,7 @@ pub fn rendimiento(args: &[String]) -> Result<(), String> {
     let mut runs = 3;
     let mut meshes = root.join("../shared/datos/mallas");
     let mut povray = true;
+    let mut only_dragon = false;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -170,6 +175,7 @@ pub fn rendimiento(args: &[String]) -> Result<(), String> {
                 meshes = PathBuf::from(it.next().ok_or("--mallas lleva una carpeta")?);
             }
             "--sin-povray" => povray = false,
+            "--solo-dragon" => only_dragon = true,
             s => return Err(format!("opción desconocida «{s}»")),
         }
     }
@@ -196,10 +202,14 @@ pub fn rendimiento(args: &[String]) -> Result<(), String> {
     fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
     let all = std::thread::available_parallelism().map_or(1, |n| n.get());
     let threads: Vec<usize> = if all > 1 { vec![1, all] } else { vec![1] };
-    let povray = povray && has_povray();
+    let povray = povray && !only_dragon && has_povray();
 
     // El dragón completo, si están las mallas.
-    let mut scenes: Vec<PathBuf> = SCENES.iter().map(|s| root.join(s)).collect();
+    let mut scenes: Vec<PathBuf> = if only_dragon {
+        Vec::new()
+    } else {
+        SCENES.iter().map(|s| root.join(s)).collect()
+    };
     let dragon_gz = meshes.join("dragon.obj.gz");
     let dragon = if dragon_gz.exists() {
         let obj = out_dir.join("dragon.obj");
@@ -221,7 +231,8 @@ pub fn rendimiento(args: &[String]) -> Result<(), String> {
         "| escena | rayos primarios | hilos | tiempo (mediana) | rayos/s | rayos/s por hilo | aceleración |\n|---|---:|---:|---:|---:|---:|---:|\n",
     );
     let mut one_thread_time = Vec::new();
-    for scene in &scenes {
+    let whole_program: &[PathBuf] = if only_dragon { &[] } else { &scenes };
+    for scene in whole_program {
         let text = fs::read_to_string(scene).map_err(|e| format!("{}: {e}", scene.display()))?;
         let samples = primary_samples(&text);
         let output = out_dir.join(format!(
@@ -341,35 +352,104 @@ pub fn rendimiento(args: &[String]) -> Result<(), String> {
     let mut mesh_table = String::new();
     if let Some(scene) = &dragon {
         mesh_table.push_str(
-            "| escena | estructura | triángulos | lectura del OBJ | construcción | rayos primarios, 1 hilo | pico de memoria |\n|---|---|---:|---:|---:|---:|---:|\n",
+            "| escena | estructura | triángulos | lectura del OBJ | construcción | rayos primarios, 1 hilo (reloj) | (procesador) | pico de memoria |\n|---|---|---:|---:|---:|---:|---:|---:|\n",
         );
+        let rays_file = out_dir.join("rayos-dragon.bin");
         let mut samples = Vec::new();
-        for _ in 0..runs {
-            samples.push(key_values(
-                &bin("malla"),
-                &[&scene.to_string_lossy()],
-                &root,
-            )?);
+        for run in 0..runs {
+            // La primera vez escribe también los rayos para Embree.
+            let mut args = vec![scene.to_string_lossy().into_owned()];
+            if run == 0 {
+                args.push(rays_file.to_string_lossy().into_owned());
+            }
+            let args: Vec<&str> = args.iter().map(String::as_str).collect();
+            samples.push(key_values(&bin("malla"), &args, &root)?);
         }
         let med = |key: &str| median(samples.iter().map(|v| value(v, key)).collect());
-        let rows = [
+        // Embree 4 (embreex, de PyPI) con los mismos rayos, si está.
+        let obj = out_dir.join("dragon.obj");
+        let embree = embree_runs(&root, &obj, &rays_file, runs);
+        let emb = |key: &str| {
+            embree.as_ref().ok().map_or(f64::NAN, |v| {
+                median(v.iter().map(|s| value(s, key)).collect())
+            })
+        };
+        let mut rows = vec![
             format!(
-                "| `{}` | cuaderno (BVH del tema 4.4) | {:.0} | {:.2} s | {:.2} s | {:.2} M/s | {:.0} MiB |",
+                "| `{}` | cuaderno (BVH del tema 4.4) | {:.0} | {:.2} s | {:.2} s | {:.2} M/s | {:.2} M/s | {:.0} MiB |",
                 file_name(scene),
                 med("triangulos"),
                 med("lectura_s"),
                 med("construccion_s"),
                 med("mrayos_s"),
+                med("mrayos_cpu_s"),
                 med("pico_mib")
             ),
             format!(
-                "| `{}` | obvhs 0.4 (CWBVH), mismos rayos | {:.0} | — | {:.2} s | {:.2} M/s | — |",
+                "| `{}` | `rapido` (BVH de 4, cajas f32), mismos rayos | {:.0} | — | {:.2} s | {:.2} M/s | {:.2} M/s | — |",
+                file_name(scene),
+                med("triangulos"),
+                med("rapido_construccion_s"),
+                med("rapido_mrayos_s"),
+                med("rapido_mrayos_cpu_s"),
+            ),
+            format!(
+                "| `{}` | obvhs 0.4 (CWBVH), mismos rayos | {:.0} | — | {:.2} s | {:.2} M/s | {:.2} M/s | — |",
                 file_name(scene),
                 med("triangulos"),
                 med("obvhs_construccion_s"),
                 med("obvhs_mrayos_s"),
+                med("obvhs_mrayos_cpu_s"),
             ),
         ];
+        match &embree {
+            Ok(_) => rows.push(format!(
+                "| `{}` | Embree 4 (embreex), mismos rayos | {:.0} | — | {:.2} s | {:.2} M/s | {:.2} M/s | — |",
+                file_name(scene),
+                emb("embree_triangulos"),
+                emb("embree_construccion_s"),
+                emb("embree_mrayos_s"),
+                emb("embree_mrayos_cpu_s"),
+            )),
+            Err(note) => println!("(Embree no se midió: {note})"),
+        }
+        // Lo mismo en CSV, para el capítulo «Velocidad».
+        let mut csv = String::from("mundo,construccion_s,mrayos_s,mrayos_cpu_s,iguales_pct\n");
+        for (name, build, rate, cpu, same) in [
+            (
+                "cuaderno",
+                med("construccion_s"),
+                med("mrayos_s"),
+                med("mrayos_cpu_s"),
+                100.0,
+            ),
+            (
+                "rapido",
+                med("rapido_construccion_s"),
+                med("rapido_mrayos_s"),
+                med("rapido_mrayos_cpu_s"),
+                med("rapido_iguales_pct"),
+            ),
+            (
+                "obvhs",
+                med("obvhs_construccion_s"),
+                med("obvhs_mrayos_s"),
+                med("obvhs_mrayos_cpu_s"),
+                med("iguales_pct"),
+            ),
+            (
+                "embree",
+                emb("embree_construccion_s"),
+                emb("embree_mrayos_s"),
+                emb("embree_mrayos_cpu_s"),
+                f64::NAN,
+            ),
+        ] {
+            let _ = writeln!(csv, "{name},{build:.3},{rate:.3},{cpu:.3},{same:.3}");
+        }
+        let csv_path = root.join("docs/libro/velocidad-datos.csv");
+        fs::write(&csv_path, csv).map_err(|e| format!("{}: {e}", csv_path.display()))?;
+        println!("CSV escrito en {}", csv_path.display());
         for row in rows {
             println!("{row}");
             mesh_table.push_str(&row);
@@ -402,8 +482,45 @@ pub fn rendimiento(args: &[String]) -> Result<(), String> {
             )
         }
     );
+    if only_dragon {
+        // Sólo la malla: la página de rendimiento no se toca.
+        return Ok(());
+    }
     let dest = root.join("docs/libro/rendimiento-datos.md");
     fs::write(&dest, page).map_err(|e| format!("{}: {e}", dest.display()))?;
     println!("\nTabla escrita en {}", dest.display());
     Ok(())
+}
+
+/// Embree 4 con los rayos del dragón (`medidas/embree.py`), `runs` veces;
+/// un error con la razón si falta Python o el paquete `embreex` (no es parte
+/// de las pruebas: sólo un par de la medición).
+fn embree_runs(
+    root: &Path,
+    obj: &Path,
+    rays: &Path,
+    runs: usize,
+) -> Result<Vec<Vec<(String, f64)>>, String> {
+    let script = root.join("medidas/embree.py");
+    let mut all = Vec::new();
+    for _ in 0..runs {
+        let output = Command::new("python3")
+            .current_dir(root)
+            .arg(&script)
+            .arg(obj)
+            .arg(rays)
+            .output()
+            .map_err(|e| format!("no se pudo ejecutar python3: {e}"))?;
+        if output.status.code() == Some(3) {
+            return Err("falta el paquete embreex (pip install embreex)".into());
+        }
+        if !output.status.success() {
+            return Err(format!(
+                "medidas/embree.py falló: {}",
+                String::from_utf8_lossy(&output.stderr).trim()
+            ));
+        }
+        all.push(parse_key_values(&String::from_utf8_lossy(&output.stdout)));
+    }
+    Ok(all)
 }

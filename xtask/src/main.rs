@@ -77,12 +77,14 @@ Uso:
       Las pistas de una región (las de xtask/pistas.md), de la más suave a la
       más directa: NIVEL 1 (por omisión) da la primera, 2 las dos primeras…
       REGIÓN es su nombre (dot, cross, …) o crate/región (practica2-color/operators).
-  cargo xtask rendimiento [--repeticiones K] [--mallas CARPETA] [--sin-povray]
+  cargo xtask rendimiento [--repeticiones K] [--mallas CARPETA] [--sin-povray] [--solo-dragon]
       El Apéndice 2: renderiza sus dos escenas, la del Proyecto II y el dragón
       completo (de CARPETA/dragon.obj.gz; por omisión ../shared/datos/mallas)
       con 1 hilo y con todos; mide POV-Ray con las mismas escenas si está
-      instalado, y la lectura, la BVH y los rayos primarios del dragón; escribe
-      las tablas en docs/libro/rendimiento-datos.md.
+      instalado, y la lectura, la BVH y los rayos primarios del dragón (con el
+      mundo rápido, obvhs y Embree si está embreex); escribe las tablas en
+      docs/libro/rendimiento-datos.md y docs/libro/velocidad-datos.csv
+      (--solo-dragon: sólo el dragón y el CSV).
   cargo xtask libro
       Prepara el libro antes de mdbook build: copia las imágenes de referencia a
       docs/libro/galeria/, escribe los capítulos de las prácticas y pone en cada

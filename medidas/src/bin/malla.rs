@@ -1,7 +1,13 @@
-//! `cargo run --release -p medidas --bin malla -- ESCENA`: lectura,
-//! construcción y rayos primarios del programa final, en un hilo, y los
-//! mismos rayos con la CWBVH de obvhs sobre los triángulos de las mallas
-//! (ver el README del *crate*).
+//! `cargo run --release -p medidas --bin malla -- ESCENA [RAYOS]`: lectura,
+//! construcción y rayos primarios del programa final, en un hilo; los mismos
+//! rayos con el mundo rápido (`rapido`, issue 20) y con la CWBVH de obvhs
+//! sobre los triángulos de las mallas (ver el README del *crate*). Con
+//! `RAYOS`, escribe además los rayos para `medidas/embree.py` (en `f32`,
+//! little-endian: el origen y después cada dirección).
+//!
+//! Cada rayos/s sale dos veces: con el reloj (`mrayos_s`) y con los
+//! segundos de procesador del hilo (`mrayos_cpu_s`), que no cuentan lo que
+//! el hilo esperó a otro proceso en una máquina compartida.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -9,13 +15,22 @@ use std::time::Instant;
 
 use raytracer::{FinalScene, Ray, World, world};
 
+/// Los segundos de reloj y de procesador que tarda `f`.
+fn timed(f: impl FnOnce()) -> (f64, f64) {
+    let cpu = || medidas::thread_cpu_s().unwrap_or(f64::NAN);
+    let (start, start_cpu) = (Instant::now(), cpu());
+    f();
+    (start.elapsed().as_secs_f64(), cpu() - start_cpu)
+}
+
 fn main() -> ExitCode {
-    let Some(path) = std::env::args_os().nth(1).map(PathBuf::from) else {
-        eprintln!("uso: malla ESCENA");
+    let args: Vec<PathBuf> = std::env::args_os().skip(1).map(PathBuf::from).collect();
+    let Some(path) = args.first() else {
+        eprintln!("uso: malla ESCENA [RAYOS]");
         return ExitCode::from(2);
     };
     let start = Instant::now();
-    let scene: FinalScene = match proyecto1::cli::load_file(&path) {
+    let scene: FinalScene = match proyecto1::cli::load_file(path) {
         Ok(scene) => scene,
         Err(why) => {
             eprintln!("malla: error: {why}");
@@ -27,19 +42,6 @@ fn main() -> ExitCode {
     let world = world(&scene);
     let build_s = start.elapsed().as_secs_f64();
     let camera = &scene.camera;
-    let (mut rays, mut hits) = (0u64, 0u64);
-    let start = Instant::now();
-    for y in 0..camera.height {
-        for x in 0..camera.width {
-            let direction = camera.direction(x as f64 + 0.5, y as f64 + 0.5);
-            let mut ray = Ray::from_unit(camera.position, direction);
-            rays += 1;
-            hits += u64::from(world.closest_hit(&mut ray).is_some());
-        }
-    }
-    let trace_s = start.elapsed().as_secs_f64();
-    // El pico de memoria del programa final, antes de construir lo de obvhs.
-    let peak = medidas::peak_memory_mib();
     let rays_of = |f: &mut dyn FnMut(Ray)| {
         for y in 0..camera.height {
             for x in 0..camera.width {
@@ -48,17 +50,35 @@ fn main() -> ExitCode {
             }
         }
     };
+    let rays = (camera.width * camera.height) as u64;
+    let mut hits = 0u64;
+    let ours = timed(|| rays_of(&mut |mut r| hits += u64::from(world.closest_hit(&mut r).is_some())));
+    // El pico de memoria del programa final, antes de construir lo demás.
+    let peak = medidas::peak_memory_mib();
 
-    // El mundo rápido (issue 20) sobre la misma escena: construcción, rayos
-    // por segundo y, en uno de cada 16 rayos, si da exactamente el mismo
-    // choque que el programa final.
+    if let Some(out) = args.get(1) {
+        let mut bytes = Vec::with_capacity(12 * (rays as usize + 1));
+        let mut put = |v: raytracer::Vector3| {
+            for c in [v.x, v.y, v.z] {
+                bytes.extend_from_slice(&(c as f32).to_le_bytes());
+            }
+        };
+        put(camera.position);
+        rays_of(&mut |r| put(r.direction));
+        if let Err(why) = std::fs::write(out, bytes) {
+            eprintln!("malla: {}: {why}", out.display());
+            return ExitCode::FAILURE;
+        }
+    }
+
+    // El mundo rápido sobre la misma escena: construcción, rayos por
+    // segundo y, en uno de cada 16 rayos, si da exactamente el mismo choque
+    // que el programa final.
     let start = Instant::now();
     let fast = rapido::FastWorld::new(raytracer::MeshWorld::new(&scene));
     let fast_build_s = start.elapsed().as_secs_f64();
     let mut fast_hits = 0u64;
-    let start = Instant::now();
-    rays_of(&mut |mut r| fast_hits += u64::from(fast.closest_hit(&mut r).is_some()));
-    let fast_s = start.elapsed().as_secs_f64();
+    let fast_t = timed(|| rays_of(&mut |mut r| fast_hits += u64::from(fast.closest_hit(&mut r).is_some())));
     let (mut fast_same, mut fast_compared, mut k) = (0u64, 0u64, 0u64);
     rays_of(&mut |r| {
         k += 1;
@@ -79,12 +99,9 @@ fn main() -> ExitCode {
             .iter()
             .flat_map(|m| (0..m.triangles.len()).map(move |i| m.vertices(i))),
     );
-    let obvhs_build_s = peer.build_s;
     let cast = |r: &Ray| peer.cast(r);
     let mut obvhs_hits = 0u64;
-    let start = Instant::now();
-    rays_of(&mut |r| obvhs_hits += u64::from(cast(&r).is_some()));
-    let obvhs_s = start.elapsed().as_secs_f64();
+    let obvhs_t = timed(|| rays_of(&mut |r| obvhs_hits += u64::from(cast(&r).is_some())));
     let (mut same, mut compared) = (0u64, 0u64);
     let mut k = 0u64;
     rays_of(&mut |r| {
@@ -102,23 +119,27 @@ fn main() -> ExitCode {
         });
     });
     let triangles: usize = scene.meshes.iter().map(|m| m.triangles.len()).sum();
+    let rate = |t: f64| rays as f64 / t / 1e6;
     println!("triangulos={}", triangles + scene.triangles.len());
     println!("lectura_s={read_s:.3}");
     println!("construccion_s={build_s:.3}");
     println!("rayos={rays}");
     println!("choques={hits}");
-    println!("trazado_s={trace_s:.3}");
-    println!("mrayos_s={:.3}", rays as f64 / trace_s / 1e6);
+    println!("trazado_s={:.3}", ours.0);
+    println!("mrayos_s={:.3}", rate(ours.0));
+    println!("mrayos_cpu_s={:.3}", rate(ours.1));
     println!("rapido_construccion_s={fast_build_s:.3}");
     println!("rapido_choques={fast_hits}");
-    println!("rapido_mrayos_s={:.3}", rays as f64 / fast_s / 1e6);
+    println!("rapido_mrayos_s={:.3}", rate(fast_t.0));
+    println!("rapido_mrayos_cpu_s={:.3}", rate(fast_t.1));
     println!(
         "rapido_iguales_pct={:.3}",
         100.0 * fast_same as f64 / fast_compared.max(1) as f64
     );
-    println!("obvhs_construccion_s={obvhs_build_s:.3}");
+    println!("obvhs_construccion_s={:.3}", peer.build_s);
     println!("obvhs_choques={obvhs_hits}");
-    println!("obvhs_mrayos_s={:.3}", rays as f64 / obvhs_s / 1e6);
+    println!("obvhs_mrayos_s={:.3}", rate(obvhs_t.0));
+    println!("obvhs_mrayos_cpu_s={:.3}", rate(obvhs_t.1));
     println!(
         "iguales_pct={:.3}",
         100.0 * same as f64 / compared.max(1) as f64
