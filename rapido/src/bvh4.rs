@@ -153,6 +153,9 @@ impl RaySlabs {
     pub(crate) fn new(ray: &Ray) -> RaySlabs {
         let o = [ray.origin.x, ray.origin.y, ray.origin.z];
         let d = [ray.direction.x, ray.direction.y, ray.direction.z];
+        // Un origen fuera del rango de las cajas (ver `FastWorld`): el
+        // inverso 0 hace que toda caja se toque (0·x = 0 o NaN no recortan).
+        let far_away = o.iter().any(|c| c.abs() >= 1e30);
         let mut r = RaySlabs {
             near_origin: [0.0; 3],
             far_origin: [0.0; 3],
@@ -164,39 +167,68 @@ impl RaySlabs {
             let inv = 1.0 / d[k];
             let negative = inv.is_sign_negative();
             r.near[k] = usize::from(negative);
-            let (lo, hi) = (at_most(o[k]), at_least(o[k]));
+            // `o ∓ δ` con δ ≥ un ulp de `f32` en `o`, redondeado al más
+            // cercano: queda del lado pedido de `o` (sin ramas ni bits).
+            let delta = o[k].abs() * (1.0 / 8388608.0) + 1e-44;
+            let (lo, hi) = ((o[k] - delta) as f32, (o[k] + delta) as f32);
             r.near_origin[k] = if negative { lo } else { hi };
             r.far_origin[k] = if negative { hi } else { lo };
-            r.near_inv[k] = inv as f32;
-            r.far_inv[k] = (inv * (1.0 + 1.0 / 1048576.0)) as f32;
+            let scale = if far_away { 0.0 } else { 1.0 };
+            r.near_inv[k] = (inv * scale) as f32;
+            r.far_inv[k] = (inv * (scale * (1.0 + 1.0 / 1048576.0))) as f32;
         }
         r
     }
 
-    /// Las distancias de entrada a los cuatro hijos y, en un bit por hijo,
-    /// cuáles toca antes de `t_max` (ya agrandada).
-    #[inline(always)]
-    fn test(&self, node: &Node, t_max: f32) -> ([f32; 4], u32) {
-        let mut near = [0.0f32; 4];
-        let mut far = [t_max; 4];
-        for k in 0..3 {
-            let lo = &node.b[self.near[k] & 1][k];
-            let hi = &node.b[(self.near[k] ^ 1) & 1][k];
-            let (on, of) = (self.near_origin[k], self.far_origin[k]);
-            let (inv_n, inv_f) = (self.near_inv[k], self.far_inv[k]);
-            for c in 0..4 {
-                let a = (lo[c] - on) * inv_n;
-                let b = (hi[c] - of) * inv_f;
-                near[c] = if a > near[c] { a } else { near[c] };
-                far[c] = if b < far[c] { b } else { far[c] };
-            }
-        }
-        let mut mask = 0;
-        for c in 0..4 {
-            mask |= u32::from(near[c] <= far[c]) << c;
-        }
-        (near, mask & node.occupied)
+    /// El octante de la dirección: el bit `k` es 1 si el componente `k` es
+    /// negativo (el plano cercano es el máximo).
+    fn octant(&self) -> usize {
+        self.near[0] | self.near[1] << 1 | self.near[2] << 2
     }
+
+    /// Los mismos números repetidos en los cuatro carriles.
+    fn lanes(&self) -> Lanes {
+        Lanes {
+            on: self.near_origin.map(|x| [x; 4]),
+            of: self.far_origin.map(|x| [x; 4]),
+            inv_n: self.near_inv.map(|x| [x; 4]),
+            inv_f: self.far_inv.map(|x| [x; 4]),
+        }
+    }
+}
+
+/// [`RaySlabs`] en carriles: lo que la prueba de un nodo lee.
+#[derive(Debug, Clone, Copy)]
+struct Lanes {
+    on: [[f32; 4]; 3],
+    of: [[f32; 4]; 3],
+    inv_n: [[f32; 4]; 3],
+    inv_f: [[f32; 4]; 3],
+}
+
+/// Las distancias de entrada a los cuatro hijos y, en un bit por hijo,
+/// cuáles toca antes de `t_max` (ya agrandada). `O` es el octante de la
+/// dirección ([`RaySlabs::octant`]): qué plano es el cercano en cada eje se
+/// sabe al compilar.
+#[inline(always)]
+fn slabs<const O: usize>(l: &Lanes, node: &Node, t_max: f32) -> ([f32; 4], u32) {
+    let mut near = [0.0f32; 4];
+    let mut far = [t_max; 4];
+    for k in 0..3 {
+        let s = (O >> k) & 1;
+        let (lo, hi) = (&node.b[s][k], &node.b[s ^ 1][k]);
+        for c in 0..4 {
+            let a = (lo[c] - l.on[k][c]) * l.inv_n[k][c];
+            let b = (hi[c] - l.of[k][c]) * l.inv_f[k][c];
+            near[c] = if a > near[c] { a } else { near[c] };
+            far[c] = if b < far[c] { b } else { far[c] };
+        }
+    }
+    let mut mask = 0;
+    for c in 0..4 {
+        mask |= u32::from(near[c] <= far[c]) << c;
+    }
+    (near, mask & node.occupied)
 }
 
 /// La BVH de cuatro hijos sobre cajas: los nodos (el 0 es la raíz) y el
@@ -253,10 +285,49 @@ impl Bvh4 {
     /// prueba la primitiva en la posición `i` y devuelve la distancia del
     /// mejor choque hasta ahora (que sólo baja).
     #[inline]
-    pub(crate) fn closest(&self, r: &RaySlabs, best: f64, mut test: impl FnMut(usize) -> f64) {
+    pub(crate) fn closest(&self, r: &RaySlabs, best: f64, test: impl FnMut(usize) -> f64) {
+        // La pila de cada hilo, sin memoria nueva ni ceros por rayo (y una
+        // propia si `test` volviera a entrar aquí).
+        thread_local! {
+            static PILA: std::cell::RefCell<[(u32, f32); STACK]> =
+                const { std::cell::RefCell::new([(0, 0.0); STACK]) };
+        }
+        PILA.with(|cell| {
+            let (mut guard, mut local);
+            let stack: &mut [(u32, f32); STACK] = match cell.try_borrow_mut() {
+                Ok(g) => {
+                    guard = g;
+                    &mut guard
+                }
+                Err(_) => {
+                    local = [(0, 0.0); STACK];
+                    &mut local
+                }
+            };
+            let l = r.lanes();
+            match r.octant() {
+                0 => self.closest_with::<0>(&l, best, test, stack),
+                1 => self.closest_with::<1>(&l, best, test, stack),
+                2 => self.closest_with::<2>(&l, best, test, stack),
+                3 => self.closest_with::<3>(&l, best, test, stack),
+                4 => self.closest_with::<4>(&l, best, test, stack),
+                5 => self.closest_with::<5>(&l, best, test, stack),
+                6 => self.closest_with::<6>(&l, best, test, stack),
+                _ => self.closest_with::<7>(&l, best, test, stack),
+            }
+        })
+    }
+
+    #[inline(always)]
+    fn closest_with<const O: usize>(
+        &self,
+        l: &Lanes,
+        best: f64,
+        mut test: impl FnMut(usize) -> f64,
+        stack: &mut [(u32, f32); STACK],
+    ) {
         let mut best = best;
         let mut t_max = grow(best);
-        let mut stack = [(0u32, 0.0f32); STACK];
         let mut top = 0;
         let mut current = 0u32;
         loop {
@@ -272,7 +343,7 @@ impl Bvh4 {
                 }
             } else {
                 let node = &self.nodes[current as usize];
-                let (near, mut mask) = r.test(node, t_max);
+                let (near, mut mask) = slabs::<O>(l, node, t_max);
                 if mask != 0 {
                     let first = mask.trailing_zeros() as usize;
                     mask &= mask - 1;
@@ -322,14 +393,29 @@ impl Bvh4 {
     /// El recorrido para las sombras: cualquier orden, cada hoja que el rayo
     /// cruza antes de `t_max`; `test(i)` devuelve `false` para detenerse.
     #[inline]
-    pub(crate) fn any(&self, r: &RaySlabs, t_max: f64, mut test: impl FnMut(usize) -> bool) {
+    pub(crate) fn any(&self, r: &RaySlabs, t_max: f64, test: impl FnMut(usize) -> bool) {
+        let l = r.lanes();
+        match r.octant() {
+            0 => self.any_with::<0>(&l, t_max, test),
+            1 => self.any_with::<1>(&l, t_max, test),
+            2 => self.any_with::<2>(&l, t_max, test),
+            3 => self.any_with::<3>(&l, t_max, test),
+            4 => self.any_with::<4>(&l, t_max, test),
+            5 => self.any_with::<5>(&l, t_max, test),
+            6 => self.any_with::<6>(&l, t_max, test),
+            _ => self.any_with::<7>(&l, t_max, test),
+        }
+    }
+
+    #[inline(always)]
+    fn any_with<const O: usize>(&self, l: &Lanes, t_max: f64, mut test: impl FnMut(usize) -> bool) {
         let t_max = grow(t_max);
         let mut stack = [0u32; STACK];
         let mut top = 1;
         while top > 0 {
             top -= 1;
             let node = &self.nodes[stack[top] as usize];
-            let (_, mut mask) = r.test(node, t_max);
+            let (_, mut mask) = slabs::<O>(l, node, t_max);
             while mask != 0 {
                 let child = node.child[mask.trailing_zeros() as usize];
                 mask &= mask - 1;

@@ -276,12 +276,16 @@ impl World for FastWorld<'_> {
         self.closest_in_list(r, &mut best);
         if let Some(tree) = &self.tree {
             let slabs = RaySlabs::new(r);
-            let sheared = Sheared::new(r);
+            // La cizalla, al llegar al primer triángulo (muchos rayos no
+            // llegan a ninguno).
+            let mut sheared: Option<Sheared> = None;
             tree.bvh.closest(&slabs, best.t, |i| {
                 let leaf = &tree.leaves[i];
                 let limit = best.limit(leaf.key);
                 let h = if leaf.other == u32::MAX {
-                    sheared.intersect(&leaf.v, limit)
+                    sheared
+                        .get_or_insert_with(|| Sheared::new(r))
+                        .intersect(&leaf.v, limit)
                 } else {
                     probe(&tree.others[leaf.other as usize], r, limit)
                 };
@@ -329,11 +333,14 @@ impl World for FastWorld<'_> {
         }
         let Some(tree) = &self.tree else { return };
         let slabs = RaySlabs::new(ray);
-        let sheared = Sheared::new(ray);
+        let mut sheared: Option<Sheared> = None;
         tree.bvh.any(&slabs, ray.distance, |i| {
             let leaf = &tree.leaves[i];
             let hit = if leaf.other == u32::MAX {
-                sheared.intersect(&leaf.v, ray.distance).is_some()
+                sheared
+                    .get_or_insert_with(|| Sheared::new(ray))
+                    .intersect(&leaf.v, ray.distance)
+                    .is_some()
             } else {
                 tree.others[leaf.other as usize].intersect(ray).is_some()
             };
