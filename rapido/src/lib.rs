@@ -1,16 +1,14 @@
 #![doc = include_str!("../README.md")]
 
 mod bvh4;
-mod small;
 mod watertight;
 
 pub use bvh4::Bvh4;
 
 use bvh4::{Box32, RaySlabs};
-use small::Spheres;
 use tema4_estructuras::{
-    BVH_THRESHOLD, Hit, Material, MeshWorld, Object3D, Primitive, Ray, Shape, TriangleHit, World,
-    bounded_count, primitives,
+    BVH_THRESHOLD, Hit, Material, MeshWorld, Object3D, Primitive, Ray, Shape, Structure,
+    TriangleHit, World, bounded_count, primitives,
 };
 use watertight::Sheared;
 
@@ -40,18 +38,19 @@ struct Tree {
 pub struct FastWorld<'a> {
     /// El mundo de la escena: los objetos, las mallas y los materiales.
     pub brute: MeshWorld<'a>,
-    /// Lo que se prueba siempre, en el orden de la escena: todas las
-    /// primitivas si son pocas; si no, lo que no tiene caja (los planos).
+    /// Lo que no tiene caja (los planos), en el orden de la escena: se
+    /// prueba siempre, antes del árbol.
     list: Vec<Primitive>,
-    /// Las esferas de `list`, en estructura de arreglos (para el descarte).
-    spheres: Spheres,
     /// La BVH, si hay al menos [`BVH_THRESHOLD`] primitivas acotadas.
     tree: Option<Tree>,
-    /// Sin árbol y con triángulos o mallas: responde el mundo de la escena
-    /// tal cual, como [`tema4_estructuras::StructuredWorld`] sin estructura
-    /// (su prueba de la caja de cada malla no se agranda, y un rayo justo a
-    /// un vértice en una cara de esa caja puede no tocarla: ver el informe
-    /// del issue 20).
+    /// Con pocas primitivas responde el mundo de la escena tal cual, como
+    /// [`tema4_estructuras::StructuredWorld`] sin estructura: la escena de la
+    /// Práctica IV si no hay triángulos (lo más rápido que se midió para las
+    /// cinco del Apéndice 2: las esferas en estructura de arreglos costaron
+    /// más, ver el capítulo «Velocidad»), el de las mallas si los hay (su
+    /// prueba de la caja de cada malla no se agranda: un rayo justo a un
+    /// vértice en una cara de esa caja puede no tocarla, y así hay que
+    /// reproducirlo).
     delegate: bool,
 }
 
@@ -116,17 +115,14 @@ impl<'a> FastWorld<'a> {
     /// El mundo de `brute`, con la BVH si `tree` (para las pruebas: con
     /// pocas primitivas, [`FastWorld::new`] no la usa).
     pub fn with_tree(brute: MeshWorld<'a>, tree: bool) -> FastWorld<'a> {
-        let all = primitives(&brute);
         let (list, tree) = if tree {
-            let (tree, unbounded) = Self::tree(all);
+            let (tree, unbounded) = Self::tree(primitives(&brute));
             (unbounded, Some(tree))
         } else {
-            (all, None)
+            (Vec::new(), None)
         };
-        let delegate = tree.is_none() && !(brute.triangles.is_empty() && brute.meshes.is_empty());
         FastWorld {
-            delegate,
-            spheres: Spheres::new(&list),
+            delegate: tree.is_none(),
             brute,
             list,
             tree,
@@ -189,7 +185,6 @@ impl<'a> FastWorld<'a> {
     /// Los bytes de la estructura (primitivas copiadas y árbol).
     pub fn memory_bytes(&self) -> usize {
         self.list.len() * std::mem::size_of::<Primitive>()
-            + self.spheres.memory_bytes()
             + self.tree.as_ref().map_or(0, |t| {
                 t.bvh.memory_bytes()
                     + t.leaves.len() * std::mem::size_of::<Leaf>()
@@ -200,6 +195,17 @@ impl<'a> FastWorld<'a> {
     /// `true` si usa la BVH.
     pub fn has_tree(&self) -> bool {
         self.tree.is_some()
+    }
+
+    /// La estructura en los términos del tema 4.4: [`Structure::Bvh`] si usa
+    /// su BVH (la de cuatro hijos de este *crate*), [`Structure::None`] si
+    /// prueba todo.
+    pub fn structure(&self) -> Structure {
+        if self.has_tree() {
+            Structure::Bvh
+        } else {
+            Structure::None
+        }
     }
 
     /// El material del objeto `object` (los objetos de la escena, luego los
@@ -240,14 +246,15 @@ impl<'a> FastWorld<'a> {
         hit
     }
 
+    /// `true` si no hay triángulos ni mallas.
+    fn only_base(&self) -> bool {
+        self.brute.triangles.is_empty() && self.brute.meshes.is_empty()
+    }
+
     /// El mejor choque de la lista que se prueba siempre.
     #[inline]
     fn closest_in_list(&self, ray: &Ray, best: &mut Closest) {
-        let skip = self.spheres.misses(ray);
-        for (i, p) in self.list.iter().enumerate() {
-            if skip & (1 << (i & 63)) != 0 && i < 64 {
-                continue;
-            }
+        for p in &self.list {
             let limit = best.limit(p.key);
             best.take(p.key, probe(p, ray, limit));
         }
@@ -265,7 +272,11 @@ impl World for FastWorld<'_> {
 
     fn closest_hit(&self, ray: &mut Ray) -> Option<Hit> {
         if self.delegate {
-            return self.brute.closest_hit(ray);
+            return if self.only_base() {
+                self.brute.base.closest_hit(ray)
+            } else {
+                self.brute.closest_hit(ray)
+            };
         }
         let mut best = Closest {
             t: ray.distance,
@@ -301,7 +312,11 @@ impl World for FastWorld<'_> {
 
     fn for_each_blocker(&self, ray: &Ray, visit: &mut dyn FnMut(usize) -> bool) {
         if self.delegate {
-            return self.brute.for_each_blocker(ray, visit);
+            return if self.only_base() {
+                self.brute.base.for_each_blocker(ray, visit)
+            } else {
+                self.brute.for_each_blocker(ray, visit)
+            };
         }
         // Los objetos que ya bloquearon (una malla es un objeto): sin
         // memoria dinámica hasta el noveno.
@@ -319,11 +334,7 @@ impl World for FastWorld<'_> {
             *n += 1;
             true
         };
-        let skip = self.spheres.misses(ray);
-        for (i, p) in self.list.iter().enumerate() {
-            if skip & (1 << (i & 63)) != 0 && i < 64 {
-                continue;
-            }
+        for p in &self.list {
             if p.intersect(ray).is_some()
                 && first_time(p.object())
                 && !visit(self.material_of(p.object()))

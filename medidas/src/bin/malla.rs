@@ -1,6 +1,7 @@
 //! `cargo run --release -p medidas --bin malla -- ESCENA [RAYOS]`: lectura,
-//! construcción y rayos primarios del programa final, en un hilo; los mismos
-//! rayos con el mundo rápido (`rapido`, issue 20) y con la CWBVH de obvhs
+//! construcción y rayos primarios con la BVH del tema 4.4, en un hilo; los
+//! mismos rayos con el mundo rápido (`rapido`, issue 20, el del programa
+//! final) y con la CWBVH de obvhs
 //! sobre los triángulos de las mallas (ver el README del *crate*). Con
 //! `RAYOS`, escribe además los rayos para `medidas/embree.py` (en `f32`,
 //! little-endian: el origen y después cada dirección).
@@ -13,7 +14,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use raytracer::{FinalScene, Ray, World, world};
+use raytracer::{FinalScene, Ray, World};
 
 /// Los segundos de reloj y de procesador que tarda `f`.
 fn timed(f: impl FnOnce()) -> (f64, f64) {
@@ -39,7 +40,13 @@ fn main() -> ExitCode {
     };
     let read_s = start.elapsed().as_secs_f64();
     let start = Instant::now();
-    let world = world(&scene);
+    // La BVH del tema 4.4 tal cual (el programa final usa ahora el mundo
+    // rápido: se mide aparte, abajo).
+    let world = raytracer::Textured::new(
+        raytracer::StructuredWorld::auto(raytracer::MeshWorld::new(&scene)),
+        &scene,
+        &scene.camera,
+    );
     let build_s = start.elapsed().as_secs_f64();
     let camera = &scene.camera;
     let rays_of = |f: &mut dyn FnMut(Ray)| {
@@ -52,7 +59,8 @@ fn main() -> ExitCode {
     };
     let rays = (camera.width * camera.height) as u64;
     let mut hits = 0u64;
-    let ours = timed(|| rays_of(&mut |mut r| hits += u64::from(world.closest_hit(&mut r).is_some())));
+    let ours =
+        timed(|| rays_of(&mut |mut r| hits += u64::from(world.closest_hit(&mut r).is_some())));
     // El pico de memoria del programa final, antes de construir lo demás.
     let peak = medidas::peak_memory_mib();
 
@@ -78,7 +86,8 @@ fn main() -> ExitCode {
     let fast = rapido::FastWorld::new(raytracer::MeshWorld::new(&scene));
     let fast_build_s = start.elapsed().as_secs_f64();
     let mut fast_hits = 0u64;
-    let fast_t = timed(|| rays_of(&mut |mut r| fast_hits += u64::from(fast.closest_hit(&mut r).is_some())));
+    let fast_t =
+        timed(|| rays_of(&mut |mut r| fast_hits += u64::from(fast.closest_hit(&mut r).is_some())));
     let (mut fast_same, mut fast_compared, mut k) = (0u64, 0u64, 0u64);
     rays_of(&mut |r| {
         k += 1;

@@ -1,6 +1,6 @@
 //! `cargo run --release -p medidas --bin rayos -- ESCENA MUNDO [PASO]`: sólo
 //! los rayos primarios de uno de cada `PASO × PASO` píxeles (8 si no se
-//! dice) con el mundo del programa final (`cuaderno`) o el rápido
+//! dice) con la BVH del tema 4.4 (`cuaderno`) o el mundo rápido
 //! (`rapido`), para contar instrucciones por rayo con callgrind:
 //! `valgrind --tool=callgrind --collect-atstart=no --toggle-collect='*trace_all*' …`.
 //! Imprime cuántos rayos trazó, cuántos chocaron y los segundos de
@@ -48,7 +48,7 @@ fn main() -> ExitCode {
     let cpu = || medidas::thread_cpu_s().unwrap_or(f64::NAN);
     let (rays, hits, cpu_s) = match which.as_str() {
         "cuaderno" => {
-            let world = raytracer::world(&scene);
+            let world = raytracer::StructuredWorld::auto(raytracer::MeshWorld::new(&scene));
             let start = cpu();
             let (r, h) = trace_all(&world, camera, camera.position, step);
             (r, h, cpu() - start)
