@@ -55,23 +55,21 @@ impl Sheared {
         let (ax, ay) = (a[kx] - sx * a[kz], a[ky] - sy * a[kz]);
         let (bx, by) = (b[kx] - sx * b[kz], b[ky] - sy * b[kz]);
         let (cx, cy) = (c[kx] - sx * c[kz], c[ky] - sy * c[kz]);
-        let e0 = cx * by - cy * bx;
-        let e1 = ax * cy - ay * cx;
-        let e2 = bx * ay - by * ax;
-        if (e0 < 0.0 || e1 < 0.0 || e2 < 0.0) && (e0 > 0.0 || e1 > 0.0 || e2 > 0.0) {
+        // Las tres funciones de arista, en un arreglo (las mismas cuentas).
+        let e = [cx * by - cy * bx, ax * cy - ay * cx, bx * ay - by * ax];
+        let outside = e.iter().any(|&x| x < 0.0) && e.iter().any(|&x| x > 0.0);
+        let det = e[0] + e[1] + e[2];
+        if outside || det == 0.0 || !det.is_finite() {
             return None;
         }
-        let det = e0 + e1 + e2;
-        if det == 0.0 || !det.is_finite() {
-            return None;
-        }
-        let t_scaled = e0 * sz * a[kz] + e1 * sz * b[kz] + e2 * sz * c[kz];
+        let depth = [a[kz], b[kz], c[kz]];
+        let t_scaled = e[0] * sz * depth[0] + e[1] * sz * depth[1] + e[2] * sz * depth[2];
         let inv = 1.0 / det;
         let t = t_scaled * inv;
         (t > 0.0 && t < limit).then_some(TriangleHit {
             t,
-            u: e1 * inv,
-            v: e2 * inv,
+            u: e[1] * inv,
+            v: e[2] * inv,
         })
     }
 }

@@ -137,22 +137,31 @@ fn main() -> ExitCode {
     println!("trazado_s={:.3}", ours.0);
     println!("mrayos_s={:.3}", rate(ours.0));
     println!("mrayos_cpu_s={:.3}", rate(ours.1));
-    println!("rapido_construccion_s={fast_build_s:.3}");
-    println!("rapido_choques={fast_hits}");
-    println!("rapido_mrayos_s={:.3}", rate(fast_t.0));
-    println!("rapido_mrayos_cpu_s={:.3}", rate(fast_t.1));
-    println!(
-        "rapido_iguales_pct={:.3}",
-        100.0 * fast_same as f64 / fast_compared.max(1) as f64
-    );
-    println!("obvhs_construccion_s={:.3}", peer.build_s);
-    println!("obvhs_choques={obvhs_hits}");
-    println!("obvhs_mrayos_s={:.3}", rate(obvhs_t.0));
-    println!("obvhs_mrayos_cpu_s={:.3}", rate(obvhs_t.1));
-    println!(
-        "iguales_pct={:.3}",
-        100.0 * same as f64 / compared.max(1) as f64
-    );
+    let pct = |same: u64, of: u64| 100.0 * same as f64 / of.max(1) as f64;
+    for (prefix, build, found, (wall, cpu), equal, equal_key) in [
+        (
+            "rapido_",
+            fast_build_s,
+            fast_hits,
+            fast_t,
+            pct(fast_same, fast_compared),
+            "rapido_iguales_pct",
+        ),
+        (
+            "obvhs_",
+            peer.build_s,
+            obvhs_hits,
+            obvhs_t,
+            pct(same, compared),
+            "iguales_pct",
+        ),
+    ] {
+        println!("{prefix}construccion_s={build:.3}");
+        println!("{prefix}choques={found}");
+        println!("{prefix}mrayos_s={:.3}", rate(wall));
+        println!("{prefix}mrayos_cpu_s={:.3}", rate(cpu));
+        println!("{equal_key}={equal:.3}");
+    }
     if let Some(mib) = peak {
         println!("pico_mib={mib:.0}");
     }
