@@ -92,7 +92,7 @@ pub trait SceneObject: fmt::Debug + Send + Sync + Any {
 /// esferas y planos de la Práctica IV.
 #[derive(Debug, Clone, Default)]
 pub struct Shapes {
-    list: Vec<Arc<dyn SceneObject>>,
+    pub(crate) list: Vec<Arc<dyn SceneObject>>,
     /// Dónde se nombró el material de cada uno.
     refs: Vec<Location>,
 }

@@ -2,7 +2,7 @@
 
 use tema3_paralelo::{Hit, Material, Object3D, Ray, World, practica4};
 
-use crate::{Scene, Shapes};
+use crate::{Scene, Shapes, TriangleHit, object_hit};
 
 /// Los objetos de la escena de la tesis (esferas y planos) y los que
 /// añaden los temas (triángulos, mallas, o una primitiva de una crate
@@ -36,6 +36,16 @@ impl<'a> MeshWorld<'a> {
     /// `true` si no tiene ningún objeto.
     pub fn is_empty(&self) -> bool {
         self.len() == 0
+    }
+
+    /// El choque `h` con la parte `part` del objeto número `object`, como lo
+    /// arma [`World::closest_hit`]: para las estructuras, que encuentran la
+    /// parte por su cuenta.
+    pub fn hit_of(&self, ray: &Ray, object: usize, part: usize, h: TriangleHit) -> Hit {
+        match object.checked_sub(self.base.objects.len()) {
+            None => object_hit(&self.base.objects[object], ray, h.t, object),
+            Some(i) => self.shapes.list[i].hit(ray, part, h, object),
+        }
     }
 
     /// El material del objeto número `object`.

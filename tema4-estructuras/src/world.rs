@@ -4,7 +4,7 @@ use std::any::Any;
 
 use tema1_mallas::{
     Hit, Material, Mesh, MeshWorld, Object, Plane, Ray, SceneObject, Sphere, Triangle, TriangleHit,
-    Vector3, World, intersect_object, object_bounds, object_hit, watertight,
+    Vector3, World, intersect_object, object_bounds, watertight,
 };
 
 use crate::aabb::Aabb;
@@ -297,18 +297,8 @@ impl<'a> StructuredWorld<'a> {
     /// El choque del trazador a partir del mejor encontrado: el mismo
     /// [`Hit`] que arma [`MeshWorld::closest_hit`].
     fn hit(&self, ray: &Ray, key: u64, h: TriangleHit) -> Hit {
-        let w = &self.brute;
-        let object = (key >> 32) as usize;
-        match object.checked_sub(w.base.objects.len()) {
-            None => object_hit(&w.base.objects[object], ray, h.t, object),
-            Some(i) => {
-                let o = w
-                    .shapes
-                    .get(i)
-                    .expect("la clave es de un objeto de la escena");
-                o.hit(ray, key as u32 as usize, h, object)
-            }
-        }
+        let (object, part) = ((key >> 32) as usize, key as u32 as usize);
+        self.brute.hit_of(ray, object, part, h)
     }
 }
 
