@@ -6,7 +6,8 @@
 //! leerla y el de renderizarla en un hilo a 96×72 píxeles, con una luz (un
 //! rayo de cámara y uno de sombra por píxel), vista de frente. Escribe
 //! `docs/libro/mallas/escalado.csv`, `escalado.md` (la tabla) y
-//! `escalado.svg` (la gráfica, log-log).
+//! `escalado.svg` (la gráfica, log-log). Con `--desde-csv` sólo vuelve a
+//! dibujar la gráfica a partir de `escalado.csv`.
 
 use std::fmt::Write as _;
 use std::io::Read;
@@ -29,6 +30,27 @@ struct Row {
 
 fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    if std::env::args().any(|a| a == "--desde-csv") {
+        // Sólo vuelve a dibujar la gráfica desde escalado.csv, sin medir.
+        let out = root.join("../docs/libro/mallas");
+        let csv = std::fs::read_to_string(out.join("escalado.csv")).expect("escalado.csv");
+        let rows: Vec<Row> = csv
+            .lines()
+            .skip(1)
+            .filter_map(|line| {
+                let f: Vec<&str> = line.split(',').collect();
+                Some(Row {
+                    name: f.first()?.to_string(),
+                    triangles: f.get(1)?.parse().ok()?,
+                    load: f.get(2)?.parse().ok()?,
+                    render: f.get(3)?.parse().ok()?,
+                })
+            })
+            .collect();
+        std::fs::write(out.join("escalado.svg"), chart(&rows)).unwrap();
+        println!("escrito {}", out.join("escalado.svg").display());
+        return;
+    }
     let mut paths: Vec<PathBuf> = ["teapot.obj", "bunny.obj", "dragon_res4.obj"]
         .iter()
         .map(|m| root.join("datos").join(m))
@@ -146,32 +168,62 @@ fn unpack(path: &Path, work: &Path) -> PathBuf {
 
 /// La gráfica log-log del tiempo contra los triángulos, en SVG.
 fn chart(rows: &[Row]) -> String {
-    let (w, h, left, bottom, top, right) = (720.0, 440.0, 80.0, 60.0, 50.0, 160.0);
-    let xs = |n: f64| left + (n.log10() - 2.0) / 5.0 * (w - left - right);
-    let ys = |s: f64| h - bottom - (s.log10() + 4.0) / 7.0 * (h - bottom - top);
+    let (w, h, left, bottom, top, right) = (750.0, 420.0, 80.0, 60.0, 50.0, 170.0);
+    // Los ejes abarcan las décadas de los datos, nada más.
+    let decades = |values: &mut dyn Iterator<Item = f64>| {
+        let (lo, hi) = values.fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(v), b.max(v)));
+        (
+            lo.max(1e-9).log10().floor() as i32,
+            hi.log10().ceil() as i32,
+        )
+    };
+    let (n0, n1) = decades(&mut rows.iter().map(|r| r.triangles as f64));
+    let (s0, s1) = decades(&mut rows.iter().flat_map(|r| [r.load, r.render]));
+    let xs = |n: f64| left + (n.log10() - f64::from(n0)) / f64::from(n1 - n0) * (w - left - right);
+    let ys = |s: f64| {
+        h - bottom - (s.max(1e-9).log10() - f64::from(s0)) / f64::from(s1 - s0) * (h - bottom - top)
+    };
+    let seconds = |k: i32| match k {
+        ..=-4 => format!("{} µs", 10f64.powi(k + 6)),
+        -3..=-1 => format!("{} ms", 10f64.powi(k + 3)),
+        _ => format!("{} s", 10f64.powi(k)),
+    };
+    let count = |k: i32| {
+        let digits = 10u64.pow(k as u32).to_string();
+        let mut out = String::new();
+        for (i, c) in digits.chars().enumerate() {
+            if i > 0 && (digits.len() - i) % 3 == 0 {
+                out.push('\u{2009}');
+            }
+            out.push(c);
+        }
+        out
+    };
     let mut svg = format!(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" font-family=\"sans-serif\" font-size=\"13\">\n\
          <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n\
          <text x=\"{}\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">Sin estructura: el tiempo crece con los triángulos</text>\n",
         w / 2.0
     );
-    for k in 2..=7 {
+    for k in n0..=n1 {
         let x = xs(10f64.powi(k));
         let _ = writeln!(
             svg,
-            "<line x1=\"{x}\" y1=\"{top}\" x2=\"{x}\" y2=\"{}\" stroke=\"#ddd\"/><text x=\"{x}\" y=\"{}\" text-anchor=\"middle\">10^{k}</text>",
+            "<line x1=\"{x}\" y1=\"{top}\" x2=\"{x}\" y2=\"{}\" stroke=\"#ddd\"/><text x=\"{x}\" y=\"{}\" text-anchor=\"middle\">{}</text>",
             h - bottom,
-            h - bottom + 18.0
+            h - bottom + 18.0,
+            count(k)
         );
     }
-    for k in -4..=3 {
+    for k in s0..=s1 {
         let y = ys(10f64.powi(k));
         let _ = writeln!(
             svg,
-            "<line x1=\"{left}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"#ddd\"/><text x=\"{}\" y=\"{}\" text-anchor=\"end\">10^{k} s</text>",
+            "<line x1=\"{left}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"#ddd\"/><text x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text>",
             w - right,
             left - 6.0,
-            y + 4.0
+            y + 4.0,
+            seconds(k)
         );
     }
     let _ = writeln!(
@@ -181,14 +233,14 @@ fn chart(rows: &[Row]) -> String {
         h - 14.0
     );
     for (series, colour, value) in [
-        ("renderizar 96×72", "#c0392b", 0),
-        ("leer el OBJ", "#2471a3", 1),
+        ("renderizar 96×72", "#D55E00", 0),
+        ("leer el OBJ", "#0072B2", 1),
     ] {
         let points: Vec<(f64, f64)> = rows
             .iter()
             .map(|r| {
                 let v = if value == 0 { r.render } else { r.load };
-                (xs(r.triangles as f64), ys(v.max(1e-4)))
+                (xs(r.triangles as f64), ys(v))
             })
             .collect();
         let path: Vec<String> = points
@@ -221,13 +273,24 @@ fn chart(rows: &[Row]) -> String {
                 );
             }
         }
-        let ly = if value == 0 { 60.0 } else { 80.0 };
+        let ly = if value == 0 { 60.0 } else { 84.0 };
+        let (lx0, lx1) = (w - right + 10.0, w - right + 34.0);
+        let mark = if value == 0 {
+            format!(
+                "<circle cx=\"{}\" cy=\"{ly}\" r=\"5\" fill=\"{colour}\"/>",
+                (lx0 + lx1) / 2.0
+            )
+        } else {
+            format!(
+                "<rect x=\"{}\" y=\"{}\" width=\"9\" height=\"9\" fill=\"{colour}\"/>",
+                (lx0 + lx1) / 2.0 - 4.5,
+                ly - 4.5
+            )
+        };
         let _ = writeln!(
             svg,
-            "<line x1=\"{}\" y1=\"{ly}\" x2=\"{}\" y2=\"{ly}\" stroke=\"{colour}\" stroke-width=\"3\"/><text x=\"{}\" y=\"{}\">{series}</text>",
-            w - right + 10.0,
-            w - right + 30.0,
-            w - right + 36.0,
+            "<line x1=\"{lx0}\" y1=\"{ly}\" x2=\"{lx1}\" y2=\"{ly}\" stroke=\"{colour}\" stroke-width=\"2\"/>{mark}<text x=\"{}\" y=\"{}\">{series}</text>",
+            lx1 + 6.0,
             ly + 4.0
         );
     }
