@@ -33,7 +33,7 @@ fn main() {
         .unwrap_or_else(|e| panic!("{e}"))
         .scene;
     let plain = MeshWorld::new(&scene);
-    let textured = Textured::new(MeshWorld::new(&scene), &scene, &scene.camera);
+    let textured = Textured::new(MeshWorld::new(&scene), &scene);
     let (mut a, mut b) = (Vec::new(), Vec::new());
     let mut same = true;
     for _ in 0..times {

@@ -28,11 +28,7 @@ pub type FinalWorld<'a> = Textured<'a, StructuredWorld<'a>>;
 /// estructura no cambia la imagen: da exactamente los choques de la fuerza
 /// bruta.
 pub fn world(scene: &FinalScene) -> FinalWorld<'_> {
-    Textured::new(
-        StructuredWorld::auto(MeshWorld::new(scene)),
-        scene,
-        &scene.camera,
-    )
+    Textured::new(StructuredWorld::auto(MeshWorld::new(scene)), scene)
 }
 
 /// El trazador completo del programa final sobre `world`: Whitted con

@@ -40,7 +40,6 @@ fn la_bvh_da_la_misma_imagen_que_la_fuerza_bruta() {
     let brute = Textured::new(
         StructuredWorld::new(MeshWorld::new(&scene), Structure::None),
         &scene,
-        &scene.camera,
     );
     let bvh = world(&scene);
     let expected = tracer(&scene, &brute, 1).render();

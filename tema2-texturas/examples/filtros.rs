@@ -80,7 +80,7 @@ fn main() {
             *f = filter;
         }
         scene.oversampling = n;
-        let world = Textured::new(MeshWorld::new(&scene), &scene, &scene.camera);
+        let world = Textured::new(MeshWorld::new(&scene), &scene);
         let lit = LitScene {
             world: &world,
             lights: &scene.lights,

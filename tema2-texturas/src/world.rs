@@ -1,7 +1,7 @@
 //! El mundo con texturas: el de cualquier escena, con el color de cada
 //! punto tomado de su textura.
 
-use tema1_mallas::{Camera, Hit, Material, Object, Ray, World};
+use tema1_mallas::{Hit, Material, Object, Ray, World};
 
 use crate::{Scene, Texture, plane_uv, sphere_density, sphere_uv};
 
@@ -41,8 +41,9 @@ pub struct Textured<'a, W> {
 
 impl<'a, W: World> Textured<'a, W> {
     /// El mundo `inner` de la escena `scene` con sus texturas, visto desde
-    /// `camera`.
-    pub fn new(inner: W, scene: &'a Scene, camera: &Camera) -> Textured<'a, W> {
+    /// la cámara de la escena.
+    pub fn new(inner: W, scene: &'a Scene) -> Textured<'a, W> {
+        let camera = &scene.camera;
         let textures = (0..scene.materials.len())
             .map(|m| scene.texture_of(m))
             .collect();

@@ -20,7 +20,7 @@ fn render(name: &str, text: &str) -> Image {
     )
     .unwrap();
     let scene = load_scene::<Scene>(&file).unwrap().scene;
-    let world = Textured::new(MeshWorld::new(&scene), &scene, &scene.camera);
+    let world = Textured::new(MeshWorld::new(&scene), &scene);
     let tracer = Oversampled::over_world(&world, &scene);
     render_with(&tracer, &mut |_, _| {})
 }

@@ -45,7 +45,6 @@ fn main() -> ExitCode {
     let world = raytracer::Textured::new(
         raytracer::StructuredWorld::auto(raytracer::MeshWorld::new(&scene)),
         &scene,
-        &scene.camera,
     );
     let build_s = start.elapsed().as_secs_f64();
     let camera = &scene.camera;
