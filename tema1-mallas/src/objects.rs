@@ -109,27 +109,18 @@ impl Shapes {
     /// La lista de `objects`, sin un archivo de escena detrás (para armar
     /// un mundo en una prueba o una medición).
     pub fn from_objects<T: SceneObject>(objects: impl IntoIterator<Item = T>) -> Shapes {
-        let mut shapes = Shapes::default();
+        Shapes::default().and(objects)
+    }
+
+    /// Esta lista con `objects` añadidos al final (sin lugar en un archivo).
+    pub fn and<T: SceneObject>(mut self, objects: impl IntoIterator<Item = T>) -> Shapes {
         for object in objects {
-            let at = Location {
+            let nowhere = Location {
                 file: String::new(),
                 line: 0,
                 column: 0,
             };
-            shapes.push(object, at);
-        }
-        shapes
-    }
-
-    /// Esta lista con `objects` añadidos al final.
-    pub fn and<T: SceneObject>(mut self, objects: impl IntoIterator<Item = T>) -> Shapes {
-        for object in Shapes::from_objects(objects).list {
-            self.list.push(object);
-            self.refs.push(Location {
-                file: String::new(),
-                line: 0,
-                column: 0,
-            });
+            self.push(object, nowhere);
         }
         self
     }

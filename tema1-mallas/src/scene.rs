@@ -62,12 +62,6 @@ impl Scene {
         self.shapes.push(object, line.location_of(0));
     }
 
-    /// El número de objeto de `shapes[i]`: después de las esferas y los
-    /// planos de la Práctica IV.
-    pub fn object_number(&self, i: usize) -> usize {
-        self.objects.len() + i
-    }
-
     /// Los triángulos sueltos, en su orden.
     pub fn triangles(&self) -> impl Iterator<Item = &Triangle> {
         self.shapes.of::<Triangle>()

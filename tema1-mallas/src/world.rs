@@ -28,16 +28,6 @@ impl<'a> MeshWorld<'a> {
         }
     }
 
-    /// Cuántos objetos tiene, en total.
-    pub fn len(&self) -> usize {
-        self.base.objects.len() + self.shapes.len()
-    }
-
-    /// `true` si no tiene ningún objeto.
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
-
     /// El choque `h` con la parte `part` del objeto número `object`, como lo
     /// arma [`World::closest_hit`]: para las estructuras, que encuentran la
     /// parte por su cuenta.
