@@ -160,8 +160,10 @@ impl Mesh {
         normals: Vec<Vector3>,
         texcoords: Vec<[f64; 2]>,
     ) -> Mesh {
+        use rayon::prelude::*;
         let face_normals = triangles
-            .iter()
+            .par_iter()
+            .with_min_len(1 << 12)
             .map(|t| {
                 let [a, b, c] = t.map(|i| positions[i as usize]);
                 face_normal(a, b, c)

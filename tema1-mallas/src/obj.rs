@@ -108,6 +108,7 @@ pub fn read_obj(
     placement: &Placement,
     smooth: bool,
 ) -> Result<LoadedMesh, ObjError> {
+    use rayon::prelude::*;
     let name = shown_path(path);
     let size = check_regular(path, "la malla")?;
     reserve(size, &format!("el texto de la malla {name} ({size} bytes)"))?;
@@ -166,9 +167,10 @@ pub fn read_obj(
     for model in &models {
         let m = &model.mesh;
         let offset = positions.len() as u32;
-        positions.extend(
+        positions.par_extend(
             m.positions
-                .chunks_exact(3)
+                .par_chunks_exact(3)
+                .with_min_len(1 << 12)
                 .map(|p| placement.apply(Vector3::new(p[0], p[1], p[2]))),
         );
         normals.extend(m.normals.chunks_exact(3).map(|n| {
@@ -189,7 +191,12 @@ pub fn read_obj(
     }
     // Las caras sin área no se ven: se omiten, con un solo aviso.
     let total = triangles.len();
-    triangles.retain(|t: &[u32; 3]| has_area(t.map(|i| positions[i as usize])));
+    // (En los hilos de rayon: el mismo orden que `retain`.)
+    let triangles: Vec<[u32; 3]> = triangles
+        .into_par_iter()
+        .with_min_len(1 << 12)
+        .filter(|t| has_area(t.map(|i| positions[i as usize])))
+        .collect();
     let dropped = total - triangles.len();
     if triangles.is_empty() {
         return Err(format!(

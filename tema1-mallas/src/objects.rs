@@ -163,18 +163,22 @@ impl Shapes {
     /// Cuántas partes acotadas hay en total (triángulos y lo que tenga caja
     /// finita).
     pub fn bounded_parts(&self) -> usize {
+        self.bounded_parts_up_to(usize::MAX)
+    }
+
+    /// [`Shapes::bounded_parts`], contadas sólo hasta `limit`: el mínimo
+    /// de las dos cuentas (para saber si son al menos `limit` sin revisar
+    /// cada triángulo de una malla grande).
+    pub fn bounded_parts_up_to(&self, limit: usize) -> usize {
         self.iter()
-            .map(|o| {
-                (0..o.parts())
-                    .filter(|&p| {
-                        let (lo, hi) = o.part_bounds(p);
-                        [lo.x, lo.y, lo.z, hi.x, hi.y, hi.z]
-                            .iter()
-                            .all(|c| c.is_finite())
-                    })
-                    .count()
+            .flat_map(|o| (0..o.parts()).map(move |p| o.part_bounds(p)))
+            .filter(|(lo, hi)| {
+                [lo.x, lo.y, lo.z, hi.x, hi.y, hi.z]
+                    .iter()
+                    .all(|c| c.is_finite())
             })
-            .sum()
+            .take(limit)
+            .count()
     }
 }
 

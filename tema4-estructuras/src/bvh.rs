@@ -180,7 +180,7 @@ impl Bins {
 
 /// Un subárbol construido en su propio hilo: sus nodos, con los índices de
 /// nodo (el `offset` de un nodo interior) contados desde su primer nodo;
-/// `shift` es lo que hay que sumarles cuando se pegan todos en un arreglo.
+/// `shift` es el número de su primer nodo en el preorden del árbol entero.
 struct Segment {
     nodes: Vec<Node>,
     shift: u32,
@@ -202,25 +202,16 @@ impl Bvh {
             .zip(boxes)
             .map(|(index, bounds)| Item { bounds, index })
             .collect();
-        let mut nodes = Vec::new();
-        let mut order = Vec::new();
         if !items.is_empty() {
-            // Los subárboles que se construyeron aparte, pegados en orden
-            // (antes se sueltan las cajas: sólo queda su orden).
-            let (segments, total) = Builder::par_node(&mut items, 0, 0);
-            order = items.iter().map(|it| it.index).collect();
+            // Los subárboles que se construyeron aparte se convierten en
+            // pares cada uno en su lugar (antes se sueltan las cajas: sólo
+            // queda su orden).
+            let (segments, _) = Builder::par_node(&mut items, 0, 0);
+            let order = items.iter().map(|it| it.index).collect();
             drop(items);
-            nodes.reserve_exact(total);
-            for segment in segments {
-                nodes.extend(segment.nodes.into_iter().map(|mut n| {
-                    if n.count == 0 {
-                        n.offset += segment.shift;
-                    }
-                    n
-                }));
-            }
+            return Bvh::from_segments(segments, order);
         }
-        Bvh::from_nodes(nodes, order)
+        Bvh::from_nodes(Vec::new(), Vec::new())
     }
 
     /// La BVH ya aplanada de los nodos del árbol de construcción.
@@ -231,14 +222,79 @@ impl Bvh {
             Some(_) => None,
             None => Some(0),
         };
-        let mut pairs = Vec::with_capacity(nodes.len() / 2 + 1);
+        let mut pairs = Vec::new();
         if root_leaf.is_none() {
-            pair_up(&nodes, 0, &mut pairs);
+            pairs = vec![Pair::ZERO; nodes.len() / 2];
+            pair_up(&nodes, 0, &mut pairs, &mut 0, 0);
         }
         Bvh {
             pairs,
             root,
             root_leaf,
+            order,
+        }
+    }
+
+    /// La BVH aplanada a partir de los pedazos en que se construyó (los de
+    /// [`Builder::par_node`], en preorden; `shift` es el número de su primer
+    /// nodo), sin pegarlos antes en un arreglo: los mismos pares que
+    /// [`Bvh::from_nodes`] con los nodos pegados. Los pares de un nodo
+    /// interior van en el preorden de los nodos interiores, así que los de
+    /// cada pedazo ocupan un tramo seguido y cada pedazo escribe el suyo en
+    /// los hilos de rayon. Un pedazo de un solo nodo interior es la cabeza
+    /// de dos pedazos que vienen después; cualquier otro es un subárbol
+    /// entero.
+    fn from_segments(mut segments: Vec<Segment>, order: Vec<u32>) -> Bvh {
+        use rayon::prelude::*;
+        if segments.len() == 1 {
+            return Bvh::from_nodes(segments.pop().map(|s| s.nodes).unwrap_or_default(), order);
+        }
+        // El primer par de cada pedazo: los nodos interiores de los de antes.
+        let interior: Vec<usize> = segments
+            .iter()
+            .map(|s| s.nodes.iter().filter(|n| n.count == 0).count())
+            .collect();
+        let mut first_pair = Vec::with_capacity(segments.len());
+        let mut total = 0;
+        for &count in &interior {
+            first_pair.push(total as u32);
+            total += count;
+        }
+        // La raíz de un pedazo por el número de su primer nodo: su nodo y,
+        // si es interior, su par.
+        let root_at = |g: u32| {
+            let k = segments.partition_point(|s| s.shift <= g) - 1;
+            debug_assert_eq!(segments[k].shift, g);
+            (segments[k].nodes[0], first_pair[k])
+        };
+        let mut pairs = Vec::with_capacity(total);
+        pairs.par_extend(rayon::iter::repeat_n(Pair::ZERO, total));
+        let mut slices = Vec::with_capacity(segments.len());
+        let mut rest = &mut pairs[..];
+        for &count in &interior {
+            let (mine, after) = rest.split_at_mut(count);
+            slices.push(mine);
+            rest = after;
+        }
+        segments
+            .par_iter()
+            .zip(&first_pair)
+            .zip(slices)
+            .for_each(|((segment, &base), out)| match segment.nodes[..] {
+                [head] if head.count == 0 => {
+                    let children = [segment.shift + 1, segment.shift + head.offset].map(root_at);
+                    out[0] = Pair::of(children);
+                }
+                _ if out.is_empty() => {}
+                _ => {
+                    pair_up(&segment.nodes, 0, out, &mut 0, base);
+                }
+            });
+        let root = segments[0].nodes[0];
+        Bvh {
+            pairs,
+            root: root.bounds,
+            root_leaf: None,
             order,
         }
     }
@@ -366,27 +422,47 @@ impl Bvh {
     }
 }
 
-/// Convierte el nodo interior `at` del árbol de construcción (y los que
-/// cuelgan de él) en [`Pair`]s, y devuelve su índice.
-fn pair_up(nodes: &[Node], at: usize, pairs: &mut Vec<Pair>) -> u32 {
-    let me = pairs.len();
-    let children = [at + 1, nodes[at].offset as usize];
-    pairs.push(Pair {
-        lo: [0, 1, 2].map(|k| children.map(|c| axis(nodes[c].bounds.lo, k))),
-        hi: [0, 1, 2].map(|k| children.map(|c| axis(nodes[c].bounds.hi, k))),
+impl Pair {
+    /// Un par sin llenar.
+    const ZERO: Pair = Pair {
+        lo: [[0.0; 2]; 3],
+        hi: [[0.0; 2]; 3],
         first: [0; 2],
         count: [0; 2],
-    });
-    for (slot, &c) in children.iter().enumerate() {
-        let (first, count) = if nodes[c].count > 0 {
-            (nodes[c].offset, nodes[c].count)
-        } else {
-            (pair_up(nodes, c, pairs), 0)
-        };
-        pairs[me].first[slot] = first;
-        pairs[me].count[slot] = count;
+    };
+
+    /// El par de dos hijos: cada uno, su nodo del árbol de construcción y
+    /// el número de su par (si es interior).
+    fn of(children: [(Node, u32); 2]) -> Pair {
+        let (first, count) = (
+            children.map(|(n, p)| if n.count > 0 { n.offset } else { p }),
+            children.map(|(n, _)| n.count),
+        );
+        Pair {
+            lo: [0, 1, 2].map(|k| children.map(|(n, _)| axis(n.bounds.lo, k))),
+            hi: [0, 1, 2].map(|k| children.map(|(n, _)| axis(n.bounds.hi, k))),
+            first,
+            count,
+        }
     }
-    me as u32
+}
+
+/// Convierte el nodo interior `at` de `nodes` (y los que cuelgan de él) en
+/// [`Pair`]s, en preorden, a partir de `out[*next]`, y devuelve su número:
+/// `base` más su lugar en `out`.
+fn pair_up(nodes: &[Node], at: usize, out: &mut [Pair], next: &mut usize, base: u32) -> u32 {
+    let me = *next;
+    *next += 1;
+    let children = [at + 1, nodes[at].offset as usize];
+    let numbers = children.map(|c| {
+        if nodes[c].count > 0 {
+            0
+        } else {
+            pair_up(nodes, c, out, next, base)
+        }
+    });
+    out[me] = Pair::of([0, 1].map(|i| (nodes[children[i]], numbers[i])));
+    base + me as u32
 }
 
 impl Builder {

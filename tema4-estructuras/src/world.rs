@@ -235,7 +235,9 @@ impl<'a> StructuredWorld<'a> {
 
     /// El mundo `brute` con la estructura que elige [`Structure::for_count`].
     pub fn auto(brute: MeshWorld<'a>) -> StructuredWorld<'a> {
-        let structure = Structure::for_count(bounded_count(&brute));
+        // Sólo importa si llegan al umbral: no hace falta revisar cada
+        // triángulo de una malla grande.
+        let structure = Structure::for_count(bounded_count_up_to(&brute, BVH_THRESHOLD));
         StructuredWorld::new(brute, structure)
     }
 
@@ -259,38 +261,64 @@ impl<'a> StructuredWorld<'a> {
     }
 
     fn index(brute: &MeshWorld<'a>, structure: Structure) -> Index<'a> {
-        // Las acotadas se quedan en el mismo arreglo, en su orden (con una
-        // malla grande, copiarlas a otro duplicaría decenas de MB).
-        let mut bounded = primitives(brute);
-        let (mut unbounded, mut boxes) = (Vec::new(), Vec::with_capacity(bounded.len()));
-        bounded.retain(|p| {
-            let b = p.bounds();
-            if b.is_finite() {
-                boxes.push(b);
-                return true;
-            }
-            if matches!(p.shape, Shape::Sphere(_) | Shape::Plane(_)) || !b.is_empty() {
-                // Una parte sin ninguna coordenada que sea número nunca se
-                // toca; lo demás sin caja finita se prueba siempre.
-                unbounded.push(*p);
-            }
-            false
-        });
+        use rayon::prelude::*;
+        // La lista de primitivas no se arma en el orden de la fuerza bruta:
+        // sus cajas salen de la numeración (en los hilos de rayon) y las
+        // primitivas se arman una sola vez, ya en el orden del árbol (con
+        // una malla grande, la lista sin ordenar eran decenas de MB más en el
+        // pico y una pasada en un solo hilo).
+        let numbering = Numbering::new(brute);
+        let mut boxes: Vec<Aabb> = (0..numbering.len())
+            .into_par_iter()
+            .with_min_len(1 << 12)
+            .map(|i| numbering.get(i).bounds())
+            .collect();
+        // `kept[j]`: el número de la `j`-ésima primitiva con caja finita
+        // (`None` si son todas, lo común).
+        let (mut kept, mut unbounded) = (None, Vec::new());
+        if !boxes.iter().all(Aabb::is_finite) {
+            let mut numbers = Vec::new();
+            let mut i = 0;
+            boxes.retain(|b| {
+                let (p, number) = (numbering.get(i), i as u32);
+                i += 1;
+                if b.is_finite() {
+                    numbers.push(number);
+                    return true;
+                }
+                if matches!(p.shape, Shape::Sphere(_) | Shape::Plane(_)) || !b.is_empty() {
+                    // Una parte sin ninguna coordenada que sea número nunca se
+                    // toca; lo demás sin caja finita se prueba siempre.
+                    unbounded.push(p);
+                }
+                false
+            });
+            kept = Some(numbers);
+        }
+        let in_order = |order: &[u32]| -> Vec<Primitive<'a>> {
+            order
+                .par_iter()
+                .with_min_len(1 << 12)
+                .map(|&j| {
+                    let i = kept.as_ref().map_or(j, |k: &Vec<u32>| k[j as usize]);
+                    numbering.get(i as usize)
+                })
+                .collect()
+        };
         let (primitives, tree) = match structure {
             Structure::Octree(params) => {
                 let params = params.unwrap_or_else(|| OctreeParams::for_boxes(&boxes));
-                (bounded, Tree::Octree(Octree::build(&boxes, params)))
+                let all: Vec<u32> = (0..boxes.len() as u32).collect();
+                (in_order(&all), Tree::Octree(Octree::build(&boxes, params)))
             }
             Structure::KdTree => {
                 let kd = KdSah::build(&boxes);
                 drop(boxes);
-                let ordered = kd.order.iter().map(|&i| bounded[i as usize]).collect();
-                (ordered, Tree::Kd(kd))
+                (in_order(&kd.order), Tree::Kd(kd))
             }
             _ => {
                 let bvh = Bvh::build_owned(boxes);
-                permute(&mut bounded, &bvh.order);
-                (bounded, Tree::Bvh(bvh))
+                (in_order(&bvh.order), Tree::Bvh(bvh))
             }
         };
         Index {
@@ -308,77 +336,106 @@ impl<'a> StructuredWorld<'a> {
     }
 }
 
-/// Pone `items` en el orden `order` sin otro arreglo: después, `items[i]` es
-/// el que antes era `items[order[i]]` (`order` es una permutación). Sigue
-/// cada ciclo de la permutación una vez, con un bit por elemento.
-fn permute<T: Copy>(items: &mut [T], order: &[u32]) {
-    let mut done = vec![0u64; items.len().div_ceil(64)];
-    for start in 0..items.len() {
-        if done[start / 64] >> (start % 64) & 1 == 1 {
-            continue;
-        }
-        let first = items[start];
-        let mut i = start;
-        loop {
-            done[i / 64] |= 1 << (i % 64);
-            let from = order[i] as usize;
-            if from == start {
-                items[i] = first;
-                break;
-            }
-            items[i] = items[from];
-            i = from;
-        }
-    }
-}
-
 /// Cuántas primitivas acotadas (esferas, triángulos sueltos y de mallas,
 /// partes acotadas de otros objetos) tiene el mundo.
 pub fn bounded_count(w: &MeshWorld<'_>) -> usize {
+    bounded_count_up_to(w, usize::MAX)
+}
+
+/// [`bounded_count`], contadas sólo hasta `limit` (el mínimo de las dos).
+fn bounded_count_up_to(w: &MeshWorld<'_>, limit: usize) -> usize {
     let spheres = w
         .base
         .objects
         .iter()
         .filter(|o| matches!(o, Object::Sphere(_)))
         .count();
-    spheres + w.shapes.bounded_parts()
+    (spheres + w.shapes.bounded_parts_up_to(limit.saturating_sub(spheres))).min(limit)
 }
 
 /// Todas las primitivas del mundo, en el orden de la fuerza bruta: la
 /// numeración de la escena ([`tema1_mallas::Shapes`]), parte por parte.
 pub fn primitives<'a>(w: &MeshWorld<'a>) -> Vec<Primitive<'a>> {
-    let mut out = Vec::new();
-    for (i, o) in w.base.objects.iter().enumerate() {
-        let shape = match *o {
-            Object::Sphere(s) => Shape::Sphere(s),
-            Object::Plane(p) => Shape::Plane(p),
-        };
-        out.push(Primitive {
-            shape,
-            key: (i as u64) << 32,
-        });
-    }
-    for (i, o) in w.shapes.iter().enumerate() {
-        let object = (w.base.objects.len() + i) as u64;
-        let any: &dyn Any = o;
-        if let Some(t) = any.downcast_ref::<Triangle>() {
-            out.push(Primitive {
-                shape: Shape::Loose([t.v0, t.v1, t.v2]),
-                key: object << 32,
-            });
-        } else if let Some(mesh) = any.downcast_ref::<Mesh>() {
-            out.extend((0..mesh.triangles.len()).map(|p| Primitive {
-                shape: Shape::Mesh(mesh.vertices(p)),
-                key: object << 32 | p as u64,
-            }));
-        } else {
-            out.extend((0..o.parts()).map(|p| Primitive {
-                shape: Shape::Other(o, p),
-                key: object << 32 | p as u64,
-            }));
+    let numbering = Numbering::new(w);
+    (0..numbering.len()).map(|i| numbering.get(i)).collect()
+}
+
+/// Qué es cada objeto añadido, para armar sus primitivas sin preguntarlo
+/// en cada una.
+#[derive(Clone, Copy)]
+enum Added<'a> {
+    Loose(&'a Triangle),
+    Mesh(&'a Mesh),
+    Other(&'a dyn SceneObject),
+}
+
+/// La numeración de las primitivas del mundo, la de [`primitives`], con
+/// acceso directo: la primitiva número `i` sin armar la lista entera.
+/// Primero los objetos de la escena de la Práctica IV (una primitiva cada
+/// uno), luego cada objeto añadido, parte por parte; la clave es
+/// `objeto << 32 | parte`.
+struct Numbering<'a> {
+    base: &'a [Object],
+    added: Vec<Added<'a>>,
+    /// `starts[k]`: el número de la primera primitiva del objeto añadido
+    /// `k`; el último es el total.
+    starts: Vec<usize>,
+}
+
+impl<'a> Numbering<'a> {
+    fn new(w: &MeshWorld<'a>) -> Numbering<'a> {
+        let base = &w.base.objects[..];
+        let (mut added, mut starts) = (Vec::new(), vec![base.len()]);
+        for o in w.shapes.iter() {
+            let any: &dyn Any = o;
+            let (kind, parts) = if let Some(t) = any.downcast_ref::<Triangle>() {
+                (Added::Loose(t), 1)
+            } else if let Some(mesh) = any.downcast_ref::<Mesh>() {
+                (Added::Mesh(mesh), mesh.triangles.len())
+            } else {
+                (Added::Other(o), o.parts())
+            };
+            added.push(kind);
+            starts.push(starts[starts.len() - 1] + parts);
+        }
+        Numbering {
+            base,
+            added,
+            starts,
         }
     }
-    out
+
+    /// Cuántas primitivas hay.
+    fn len(&self) -> usize {
+        self.starts[self.starts.len() - 1]
+    }
+
+    /// La primitiva número `i` (`i < len()`).
+    fn get(&self, i: usize) -> Primitive<'a> {
+        if let Some(o) = self.base.get(i) {
+            let shape = match *o {
+                Object::Sphere(s) => Shape::Sphere(s),
+                Object::Plane(p) => Shape::Plane(p),
+            };
+            return Primitive {
+                shape,
+                key: (i as u64) << 32,
+            };
+        }
+        // El último objeto que empieza en `i` o antes (los que no tienen
+        // partes empiezan donde el siguiente: se saltan).
+        let k = self.starts.partition_point(|&s| s <= i) - 1;
+        let part = i - self.starts[k];
+        let shape = match self.added[k] {
+            Added::Loose(t) => Shape::Loose([t.v0, t.v1, t.v2]),
+            Added::Mesh(mesh) => Shape::Mesh(mesh.vertices(part)),
+            Added::Other(o) => Shape::Other(o, part),
+        };
+        Primitive {
+            shape,
+            key: ((self.base.len() + k) as u64) << 32 | part as u64,
+        }
+    }
 }
 
 /// Los objetos que ya bloquearon un rayo de sombra (casi siempre ninguno o
@@ -478,32 +535,6 @@ impl World for StructuredWorld<'_> {
             Tree::Bvh(b) => b.any(ray, |i| check(&prims[i])),
             Tree::Octree(o) => o.any(ray, |i| check(&prims[i])),
             Tree::Kd(k) => k.any(ray, |i| check(&prims[i])),
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::permute;
-
-    /// Ordenar en su lugar da lo mismo que copiar a otro arreglo en el
-    /// orden dado, con permutaciones de uno, de varios ciclos y al azar.
-    #[test]
-    fn permutar_en_su_lugar_da_lo_mismo_que_copiar() {
-        let mut state = 0x9e37_79b9_7f4a_7c15u64;
-        for n in [0usize, 1, 2, 3, 7, 64, 65, 1000] {
-            let mut order: Vec<u32> = (0..n as u32).collect();
-            for i in (1..n).rev() {
-                state = state
-                    .wrapping_mul(6_364_136_223_846_793_005)
-                    .wrapping_add(1);
-                order.swap(i, (state >> 33) as usize % (i + 1));
-            }
-            let items: Vec<u64> = (0..n as u64).map(|i| i * 10 + 3).collect();
-            let copied: Vec<u64> = order.iter().map(|&i| items[i as usize]).collect();
-            let mut in_place = items.clone();
-            permute(&mut in_place, &order);
-            assert_eq!(in_place, copied, "n = {n}, orden {order:?}");
         }
     }
 }
