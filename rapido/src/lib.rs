@@ -1,9 +1,11 @@
 #![doc = include_str!("../README.md")]
 
 mod bvh4;
+mod escena;
 mod watertight;
 
 pub use bvh4::Bvh4;
+pub use escena::CompiledScene;
 
 use bvh4::{Box32, RaySlabs};
 use practica2_color::Material;

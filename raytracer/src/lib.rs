@@ -2,13 +2,17 @@
 
 use std::ops::Range;
 
+use practica2_color::Color;
+use practica4_escena::Camera;
+use practica5_trazado::{Ray, Raytracer};
 use practica6_luces::LitScene;
 use practica8_reflexion::Whitted;
 use practica9_oversampling::Oversampled;
+use rapido::CompiledScene;
 use tema1_mallas::MeshWorld;
 use tema2_texturas::{Texture, Textured};
 use tema3_paralelo::{Engine, Parallel, WorkEstimate, estimate_work, scene_fingerprint};
-use tema4_estructuras::StructuredWorld;
+use tema4_estructuras::{Structure, StructuredWorld};
 
 pub mod entrada;
 mod program;
@@ -33,15 +37,67 @@ pub fn world(scene: &FinalScene) -> FinalWorld<'_> {
     Textured::new(StructuredWorld::auto(MeshWorld::new(scene)), scene)
 }
 
+/// El trazador del programa final: Whitted con sobremuestreo sobre el
+/// [`FinalWorld`] de la escena o, si la escena sólo tiene lo de la tesis
+/// (esferas, planos, luces, sin mallas ni texturas), la misma escena
+/// compilada para la máquina ([`CompiledScene`], del *crate* `rapido`),
+/// que da los mismos colores bit por bit con menos trabajo por muestra.
+#[derive(Debug)]
+pub enum FinalTracer<'a> {
+    /// La escena de la tesis compilada.
+    Compiled(Box<CompiledScene>),
+    /// El camino general: cualquier escena, sobre su mundo.
+    General(Oversampled<Whitted<'a, FinalWorld<'a>>>),
+}
+
+impl Raytracer for FinalTracer<'_> {
+    fn camera(&self) -> &Camera {
+        match self {
+            FinalTracer::Compiled(c) => c.camera(),
+            FinalTracer::General(g) => g.camera(),
+        }
+    }
+
+    fn trace(&self, ray: &mut Ray, depth: u32) -> Color {
+        match self {
+            FinalTracer::Compiled(c) => c.trace(ray, depth),
+            FinalTracer::General(g) => g.trace(ray, depth),
+        }
+    }
+
+    fn render_pixel(&self, x: usize, y: usize) -> Color {
+        match self {
+            FinalTracer::Compiled(c) => c.render_pixel(x, y),
+            FinalTracer::General(g) => g.render_pixel(x, y),
+        }
+    }
+
+    fn render_line(&self, y: usize, row: &mut [Color]) {
+        match self {
+            FinalTracer::Compiled(c) => c.render_line(y, row),
+            FinalTracer::General(g) => g.render_line(y, row),
+        }
+    }
+}
+
 /// El trazador completo del programa final sobre `world`: Whitted con
-/// sobremuestreo, en `threads` hilos.
+/// sobremuestreo, en `threads` hilos. Si `world` no usa estructura de
+/// datos y la escena sólo tiene lo de la tesis, va por la escena compilada
+/// ([`FinalTracer::Compiled`]): la misma imagen, bit por bit.
 pub fn tracer<'a>(
     scene: &'a FinalScene,
     world: &'a FinalWorld<'a>,
     threads: usize,
-) -> Parallel<Oversampled<Whitted<'a, FinalWorld<'a>>>> {
+) -> Parallel<FinalTracer<'a>> {
+    let compiled = (world.inner.structure() == Structure::None)
+        .then(|| CompiledScene::compile(scene))
+        .flatten();
+    let inner = match compiled {
+        Some(c) => FinalTracer::Compiled(Box::new(c)),
+        None => FinalTracer::General(Oversampled::over_world(world, scene)),
+    };
     Parallel {
-        inner: Oversampled::over_world(world, scene),
+        inner,
         threads,
         engine: Engine::Scoped,
     }
