@@ -27,7 +27,7 @@ fn extra() -> ExtraUsage<'static> {
 --tile I/N           renderiza sólo el trozo I de N (franjas horizontales de\n                       \
 filas, de arriba abajo) en un PNG propio. Sin -o, el trozo va a\n                       \
 ESCENA con extensión .trozo-I-de-N.png\n  \
---memoria MiB         la memoria que puede usar el render (por omisión 1024 MiB);\n                       \
+--memoria MiB        la memoria que puede usar el render (por omisión 1024 MiB);\n                       \
 se revisa antes de reservarla\n  \
 --sin-limite         renderiza aunque la prueba piloto estime más de un día\n  \
 --unir SALIDA TROZO...\n                       \
