@@ -14,6 +14,8 @@ use practica8_reflexion::{reflect, refract};
 use tema4_estructuras::BVH_THRESHOLD;
 use wide::{CmpGt, CmpLt, f64x4};
 
+mod paquetes;
+
 /// Cuántas esferas se prueban juntas: un bloque de arreglos de cuatro.
 const LANES: usize = 4;
 
@@ -222,6 +224,9 @@ pub struct CompiledScene {
     /// Todos los objetos en el orden de la escena.
     order: Vec<Slot>,
     shadows: Shadows,
+    /// La escena para trazar las muestras de cada píxel de cuatro en
+    /// cuatro, si no tiene transparencias y sobremuestrea.
+    packets: Option<paquetes::Packets>,
 }
 
 /// Los bloques de cuatro de estas esferas `(centro, r²)`.
@@ -284,6 +289,7 @@ impl CompiledScene {
             plane_from_eye: Vec::new(),
             order: Vec::new(),
             shadows: Shadows::Ordered,
+            packets: None,
         };
         let mut all = Vec::new();
         let mut opaque = Vec::new();
@@ -337,6 +343,7 @@ impl CompiledScene {
                 clear,
             };
         }
+        out.packets = paquetes::Packets::compile(scene, &out.materials);
         Some(out)
     }
 
@@ -579,6 +586,9 @@ impl Raytracer for CompiledScene {
     /// El promedio de las N×N muestras del píxel, en el orden de la
     /// Práctica IX (columna de subceldas por columna).
     fn render_pixel(&self, x: usize, y: usize) -> Color {
+        if let Some(packets) = &self.packets {
+            return self.render_pixel_in_packets(packets, x, y);
+        }
         let n = self.oversampling.max(1);
         let step = 1.0 / f64::from(n);
         let cam = &self.camera;
