@@ -23,6 +23,12 @@ use wide::{CmpEq, CmpGe, CmpGt, CmpLe, CmpLt, CmpNe, f64x4};
 /// encendidos o apagados, como dan las comparaciones de [`f64x4`]).
 type Lanes = f64x4;
 
+/// Cuántos rayos lleva un paquete: los carriles de [`Lanes`].
+const W: usize = 4;
+
+/// Todos los bits de los carriles de un paquete, en [`bits`].
+const ALL: u32 = (1 << W) - 1;
+
 /// Cuatro vectores, uno por carril, en estructura de arreglos.
 #[derive(Debug, Clone, Copy)]
 struct Vec4 {
@@ -172,32 +178,101 @@ struct Surface {
     material: Material,
 }
 
-/// Una esfera del paquete: centro, `r²`, número de objeto (en `f64`, para
-/// compararlo por carril) y `f = ojo − c`, `f·f` desde el ojo.
+/// Una esfera del paquete, con cada número repetido en los cuatro
+/// carriles: centro, `r²`, número de objeto (en `f64`, para compararlo por
+/// carril), `f = ojo − c` y `f·f` desde el ojo, y el cono de direcciones
+/// desde el ojo en el que puede estar la esfera (ver [`Cone`]).
 #[derive(Debug, Clone, Copy)]
 struct Ball {
-    center: Vector3,
-    r2: f64,
-    object: f64,
-    eye_f: Vector3,
-    eye_ff: f64,
+    center: Vec4,
+    r2: Lanes,
+    object: Lanes,
+    eye_f: Vec4,
+    eye_ff: Lanes,
+    eye_cone: Cone,
 }
 
-/// Un plano del paquete: normal, término `d`, número de objeto y
-/// `n·ojo + d`.
+/// Un plano del paquete, repetido en los cuatro carriles: normal,
+/// término `d`, número de objeto y `n·ojo + d`.
 #[derive(Debug, Clone, Copy)]
 struct Flat {
-    normal: Vector3,
-    offset: f64,
-    object: f64,
-    from_eye: f64,
+    normal: Vec4,
+    offset: Lanes,
+    object: Lanes,
+    from_eye: Lanes,
 }
 
-/// Una luz del paquete.
-#[derive(Debug, Clone, Copy)]
+/// Una luz del paquete. La puntual lleva, por esfera, el cono que la
+/// esfera tapa visto desde la luz ([`Cone`]).
+#[derive(Debug, Clone)]
 enum Lamp {
     Ambient(Color),
-    Point(Vector3, Color),
+    Point(Vector3, Color, Vec<Cone>),
+}
+
+/// El cono de direcciones, vistas desde una luz puntual, en el que una
+/// esfera puede tapar la luz: el rayo de sombra de un punto cuya dirección
+/// hacia la luz, `to`, cumple `to·axis < cos_min` (y que no está lejísimos:
+/// `limit < far`) pasa lejos de la esfera, y la prueba exacta daría
+/// [`NONE`]. `axis = (luz − c)/D` con `D = |luz − c|`; `cos_min` es el
+/// coseno del semiángulo del cono, `√(D² − r²)/D`, menos un margen
+/// (`CONE_MARGIN`) mucho mayor que los errores de redondeo de las dos
+/// cuentas. Una luz dentro de la esfera o casi en su superficie no tiene
+/// cono: `cos_min = −2`, se prueba siempre.
+#[derive(Debug, Clone, Copy)]
+struct Cone {
+    axis: Vec4,
+    cos_min: Lanes,
+    far: Lanes,
+}
+
+/// El margen del coseno de un [`Cone`]: la prueba exacta tiene errores
+/// relativos de unos 10⁻¹⁵; el cono los cubre de sobra.
+const CONE_MARGIN: f64 = 1e-6;
+
+impl Cone {
+    /// El cono de la esfera `(center, r²)` desde la luz en `light`, para
+    /// los rayos que van hacia la luz (`toward`) o, si no, para los que
+    /// salen de ella (los del ojo: entonces `axis` es `(c − ojo)/D` y
+    /// `far` infinito, porque su error sólo depende de `D`).
+    fn new(light: Vector3, center: Vector3, r2: f64, toward: bool) -> Cone {
+        let v = light - center;
+        let d2 = v.dot(v);
+        let open = d2 - r2;
+        // Cerca del semiángulo recto el coseno cambia muy deprisa: sin cono.
+        if open.is_nan() || open <= 1e-6 * d2 || !d2.is_finite() {
+            return Cone {
+                axis: Vec4::splat(Vector3::ZERO),
+                cos_min: Lanes::splat(-2.0),
+                far: Lanes::splat(f64::INFINITY),
+            };
+        }
+        let d = d2.sqrt();
+        let (axis, far) = if toward {
+            (v / d, 1e5 * d)
+        } else {
+            (-(v / d), f64::INFINITY)
+        };
+        Cone {
+            axis: Vec4::splat(axis),
+            cos_min: Lanes::splat((open.sqrt() / d) - CONE_MARGIN),
+            far: Lanes::splat(far),
+        }
+    }
+
+    /// Los carriles cuyo rayo de sombra (dirección `to`, largo `limit`)
+    /// pueden tocar la esfera.
+    #[inline(always)]
+    fn may_block(&self, to: Vec4, limit: Lanes) -> Lanes {
+        to.dot(self.axis).cmp_ge(self.cos_min) | limit.cmp_ge(self.far)
+    }
+
+    /// Los carriles cuyo rayo desde el ojo (dirección `d`) pueden tocar la
+    /// esfera.
+    #[inline(always)]
+    fn may_hit(&self, d: Vec4) -> Lanes {
+        d.dot(self.axis).cmp_ge(self.cos_min)
+    }
 }
 
 /// La escena preparada para los paquetes.
@@ -237,6 +312,7 @@ impl Packets {
             return None;
         }
         let eye = scene.camera.position;
+        let mut spheres = Vec::new();
         let mut out = Packets {
             eye,
             balls: Vec::new(),
@@ -249,21 +325,24 @@ impl Packets {
                 Object::Sphere(s) => {
                     let f =
                         Vector3::new(eye.x - s.center.x, eye.y - s.center.y, eye.z - s.center.z);
+                    let r2 = s.radius * s.radius;
+                    spheres.push((s.center, r2));
                     out.balls.push(Ball {
-                        center: s.center,
-                        r2: s.radius * s.radius,
-                        object: i as f64,
-                        eye_f: f,
-                        eye_ff: f.x * f.x + f.y * f.y + f.z * f.z,
+                        center: Vec4::splat(s.center),
+                        r2: Lanes::splat(r2),
+                        object: Lanes::splat(i as f64),
+                        eye_f: Vec4::splat(f),
+                        eye_ff: Lanes::splat(f.x * f.x + f.y * f.y + f.z * f.z),
+                        eye_cone: Cone::new(eye, s.center, r2, false),
                     });
                     (true, s.center, s.material)
                 }
                 Object::Plane(p) => {
                     out.flats.push(Flat {
-                        normal: p.normal,
-                        offset: p.distance,
-                        object: i as f64,
-                        from_eye: p.normal.dot(eye) + p.distance,
+                        normal: Vec4::splat(p.normal),
+                        offset: Lanes::splat(p.distance),
+                        object: Lanes::splat(i as f64),
+                        from_eye: Lanes::splat(p.normal.dot(eye) + p.distance),
                     });
                     (false, p.normal, p.material)
                 }
@@ -283,7 +362,14 @@ impl Packets {
             .iter()
             .map(|l| match l.kind {
                 LightType::Ambient => Lamp::Ambient(l.color),
-                LightType::Point => Lamp::Point(l.position, l.color),
+                LightType::Point => Lamp::Point(
+                    l.position,
+                    l.color,
+                    spheres
+                        .iter()
+                        .map(|&(c, r2)| Cone::new(l.position, c, r2, true))
+                        .collect(),
+                ),
             })
             .collect();
         Some(out)
@@ -301,25 +387,32 @@ impl Packets {
         let mut best_object = zero;
         for ball in &self.balls {
             let (f, ff) = match o {
-                Origin::Eye => (Vec4::splat(ball.eye_f), Lanes::splat(ball.eye_ff)),
+                Origin::Eye => {
+                    if bits(ball.eye_cone.may_hit(d)) == 0 {
+                        continue;
+                    }
+                    (ball.eye_f, ball.eye_ff)
+                }
                 Origin::Lanes(o) => {
-                    let f = o.sub(Vec4::splat(ball.center));
+                    let f = o.sub(ball.center);
                     (f, f.dot(f))
                 }
             };
-            let t = sphere_distance(f, ff, ball.r2, d, limit);
+            let Some(t) = sphere_distance(f, ff, ball.r2, d, limit) else {
+                continue;
+            };
             let closer = t.cmp_lt(best_t);
             best_t = closer.blend(t, best_t);
-            best_object = closer.blend(Lanes::splat(ball.object), best_object);
+            best_object = closer.blend(ball.object, best_object);
         }
         for flat in &self.flats {
-            let n = Vec4::splat(flat.normal);
+            let n = flat.normal;
             let at = match o {
-                Origin::Eye => Lanes::splat(flat.from_eye),
-                Origin::Lanes(o) => n.dot(o) + Lanes::splat(flat.offset),
+                Origin::Eye => flat.from_eye,
+                Origin::Lanes(o) => n.dot(o) + flat.offset,
             };
             let t = plane_distance(n, at, d, limit);
-            let object = Lanes::splat(flat.object);
+            let object = flat.object;
             let wins = t.cmp_lt(best_t) | (t.cmp_eq(best_t) & object.cmp_lt(best_object));
             best_t = wins.blend(t, best_t);
             best_object = wins.blend(object, best_object);
@@ -331,20 +424,24 @@ impl Packets {
     /// segmento de `origin` a la luz, con `to` su dirección unitaria y
     /// `limit` su largo. Todos los objetos son opacos: basta uno.
     #[inline(always)]
-    fn blocked(&self, origin: Vec4, to: Vec4, limit: Lanes, need: Lanes) -> Lanes {
+    fn blocked(&self, origin: Vec4, to: Vec4, limit: Lanes, need: Lanes, cones: &[Cone]) -> Lanes {
         let mut blocked = Lanes::ZERO;
         let want = bits(need);
-        for ball in &self.balls {
-            let f = origin.sub(Vec4::splat(ball.center));
-            let t = sphere_distance(f, f.dot(f), ball.r2, to, limit);
-            blocked |= t.cmp_ne(Lanes::splat(NONE));
+        for (ball, cone) in self.balls.iter().zip(cones) {
+            if want & !bits(blocked) & bits(cone.may_block(to, limit)) == 0 {
+                continue;
+            }
+            let f = origin.sub(ball.center);
+            if let Some(t) = sphere_distance(f, f.dot(f), ball.r2, to, limit) {
+                blocked |= t.cmp_ne(Lanes::splat(NONE));
+            }
             if want & !bits(blocked) == 0 {
                 return blocked;
             }
         }
         for flat in &self.flats {
-            let n = Vec4::splat(flat.normal);
-            let at = n.dot(origin) + Lanes::splat(flat.offset);
+            let n = flat.normal;
+            let at = n.dot(origin) + flat.offset;
             blocked |= plane_distance(n, at, to, limit).cmp_ne(Lanes::splat(NONE));
         }
         blocked
@@ -369,15 +466,14 @@ impl Packets {
         // Lo de cada carril: el objeto que tocó y su material.
         let objects = object.to_array();
         let surface = |k: usize| &self.surfaces[objects[k] as usize];
-        let s = [surface(0), surface(1), surface(2), surface(3)];
-        let gather =
-            |f: &dyn Fn(&Surface) -> f64| Lanes::from([f(s[0]), f(s[1]), f(s[2]), f(s[3])]);
+        let s: [&Surface; W] = std::array::from_fn(surface);
+        let gather = |f: &dyn Fn(&Surface) -> f64| Lanes::from(s.map(f));
         let at = Vec4 {
             x: gather(&|s| s.at.x),
             y: gather(&|s| s.at.y),
             z: gather(&|s| s.at.z),
         };
-        let sphere = Lanes::from([s[0], s[1], s[2], s[3]].map(|s| {
+        let sphere = Lanes::from(s.map(|s| {
             if s.sphere {
                 f64::from_bits(u64::MAX)
             } else {
@@ -410,7 +506,7 @@ impl Packets {
         for lamp in &self.lamps {
             match *lamp {
                 Lamp::Ambient(c) => color = color.add_where(hit, Color4::times(c, color_of)),
-                Lamp::Point(position, c) => {
+                Lamp::Point(position, c, ref cones) => {
                     let l = Vec4::splat(position).sub(point).normalize();
                     let cos = facing.dot(l);
                     let need = hit & cos.cmp_gt(zero);
@@ -424,7 +520,7 @@ impl Packets {
                         y: to_light.y / limit,
                         z: to_light.z / limit,
                     };
-                    let lit = need & !self.blocked(origin, to, limit, need);
+                    let lit = need & !self.blocked(origin, to, limit, need, cones);
                     if bits(lit) == 0 {
                         continue;
                     }
@@ -438,8 +534,8 @@ impl Packets {
                     let shine = bits(shining);
                     if shine != 0 {
                         let rv = rv.to_array();
-                        let mut power = [0.0; 4];
-                        for k in 0..4 {
+                        let mut power = [0.0; W];
+                        for k in 0..W {
                             if shine >> k & 1 != 0 {
                                 power[k] = rv[k].powf(s[k].material.shininess);
                             }
@@ -482,20 +578,20 @@ impl Packets {
 /// La distancia de los cuatro rayos `(o, d)` a una esfera en `(0, limit)`,
 /// o [`NONE`], por carril: las dos etapas de la prueba escalar (el
 /// descarte de `Block::survivors` y la raíz de `exact_root`) con las
-/// mismas cuentas. `f = o − c`, `ff = f·f`.
+/// mismas cuentas. `f = o − c`, `ff = f·f`. `None` si el descarte deja
+/// fuera los cuatro carriles (todos darían [`NONE`]).
 #[inline(always)]
-fn sphere_distance(f: Vec4, ff: Lanes, r2: f64, d: Vec4, limit: Lanes) -> Lanes {
+fn sphere_distance(f: Vec4, ff: Lanes, r2: Lanes, d: Vec4, limit: Lanes) -> Option<Lanes> {
     let zero = Lanes::ZERO;
     let none = Lanes::splat(NONE);
-    let r2 = Lanes::splat(r2);
     let fd = f.dot(d);
     let c = ff - r2;
     let fd2 = fd * fd;
     let outward = c.cmp_gt(zero) & fd.cmp_gt(zero);
     let far_off = (fd2 - c).cmp_lt(Lanes::splat(-1e-12) * (fd2 + ff + r2));
     let cut = outward | far_off;
-    if bits(cut) == 0b1111 {
-        return none;
+    if bits(cut) == ALL {
+        return None;
     }
     let across = f.sub(d.scale(fd));
     let disc = r2 - across.dot(across);
@@ -508,7 +604,7 @@ fn sphere_distance(f: Vec4, ff: Lanes, r2: f64, d: Vec4, limit: Lanes) -> Lanes 
     let t = inside(lo).blend(lo, inside(hi).blend(hi, none));
     // Fuera: los descartados, el discriminante negativo (o NaN) y `q = 0`.
     let valid = disc.cmp_ge(zero) & !cut & q.cmp_ne(zero);
-    valid.blend(t, none)
+    Some(valid.blend(t, none))
 }
 
 /// La distancia de los cuatro rayos a un plano `n·p + d = 0` en
@@ -532,9 +628,9 @@ impl CompiledScene {
         let step = 1.0 / f64::from(n);
         let cam = &self.camera;
         let mut sum = Color::BLACK;
-        for first in (0..count).step_by(4) {
-            let (mut sx, mut sy) = ([0.0; 4], [0.0; 4]);
-            for k in 0..4 {
+        for first in (0..count).step_by(W) {
+            let (mut sx, mut sy) = ([0.0; W], [0.0; W]);
+            for k in 0..W {
                 // Un carril de más repite la última muestra (y no cuenta).
                 let sample = (first + k as u32).min(count - 1);
                 let (i, j) = (sample / n, sample % n);
@@ -547,8 +643,8 @@ impl CompiledScene {
                 .add(Vec4::splat(cam.vver).scale(sy))
                 .add(Vec4::splat(cam.vp))
                 .normalize();
-            let taken = (count - first).min(4) as usize;
-            let live = Lanes::from([0, 1, 2, 3].map(|k| {
+            let taken = (count - first).min(W as u32) as usize;
+            let live = Lanes::from(std::array::from_fn(|k| {
                 if k < taken {
                     f64::from_bits(u64::MAX)
                 } else {
