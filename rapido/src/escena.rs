@@ -347,6 +347,12 @@ impl CompiledScene {
         Some(out)
     }
 
+    /// `true` si `render_pixel` traza las muestras de cada píxel en
+    /// paquetes de cuatro (escena sin transparencias, con sobremuestreo).
+    pub fn traces_in_packets(&self) -> bool {
+        self.packets.is_some()
+    }
+
     /// El choque más cercano del rayo `(o, d)` en `(0, limit)`: la menor
     /// distancia y, a la misma distancia, el objeto que va antes en la
     /// escena (la fuerza bruta de la Práctica V, que sólo acepta lo

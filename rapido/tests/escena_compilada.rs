@@ -3,8 +3,9 @@
 //! tesis al azar: esferas y planos (en una rejilla de medios enteros, para
 //! que haya empates exactos), materiales reflejantes y transparentes (y
 //! transmitancias fuera de [0, 1]), luces puntuales y ambientales en
-//! cualquier orden, `depth` de 0 a 6 y `oversampling` de 1 a 3. Y una
-//! escena con una malla o una textura no se compila.
+//! cualquier orden, `depth` de 0 a 6 y `oversampling` de 1 a 3; y, aparte,
+//! escenas sin transparencias con `oversampling` 2 o 3, las que se trazan
+//! en paquetes. Y una escena con una malla o una textura no se compila.
 
 use practica4_escena::parse_scene;
 use practica5_trazado::{Ray, Raytracer};
@@ -27,15 +28,18 @@ fn coefficient() -> impl Strategy<Value = f64> {
 }
 
 fn material() -> impl Strategy<Value = String> {
-    let color = [0.0..1.0f64, 0.0..1.0f64, 0.0..1.0f64];
-    let shininess = prop_oneof![Just(0.0), Just(1.0), Just(2.0), 0.0..40.0f64];
-    // La transmitancia: opaca, transparente, en medio, o fuera de [0, 1]
-    // (la escena la acepta con un aviso).
     let transmit = prop_oneof![
         3 => Just(0.0),
         2 => coefficient(),
         1 => prop_oneof![Just(-0.5), Just(1.25)],
     ];
+    material_with(transmit)
+}
+
+/// Un material con la transmitancia de `transmit`.
+fn material_with(transmit: impl Strategy<Value = f64>) -> impl Strategy<Value = String> {
+    let color = [0.0..1.0f64, 0.0..1.0f64, 0.0..1.0f64];
+    let shininess = prop_oneof![Just(0.0), Just(1.0), Just(2.0), 0.0..40.0f64];
     (
         color,
         coefficient(),
@@ -77,12 +81,28 @@ fn light() -> impl Strategy<Value = String> {
 
 /// El texto de una escena de la tesis al azar.
 fn thesis_scene() -> impl Strategy<Value = String> {
-    (1usize..4).prop_flat_map(|materials| {
+    scene_with(material().boxed(), 1..=3)
+}
+
+/// Una escena sin transparencias y con sobremuestreo: la que la escena
+/// compilada traza en paquetes, de cuatro muestras en cuatro (con 3×3, el
+/// último paquete lleva una sola).
+fn opaque_scene() -> impl Strategy<Value = String> {
+    scene_with(material_with(Just(0.0)).boxed(), 2..=3)
+}
+
+/// El texto de una escena al azar con materiales de `material` y
+/// sobremuestreo en `oversampling`.
+fn scene_with(
+    material: BoxedStrategy<String>,
+    oversampling: std::ops::RangeInclusive<u32>,
+) -> impl Strategy<Value = String> {
+    (1usize..4).prop_flat_map(move |materials| {
         (
-            prop::collection::vec(material(), materials),
+            prop::collection::vec(material.clone(), materials),
             prop::collection::vec(object(materials), 0..7),
             prop::collection::vec(light(), 0..4),
-            (0u32..=6, 1u32..=3, 2usize..7, 2usize..6),
+            (0u32..=6, oversampling.clone(), 2usize..7, 2usize..6),
             [-6.0..6.0f64, -6.0..6.0f64, -6.0..6.0f64],
             [-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64],
             20.0..100.0f64,
@@ -156,6 +176,17 @@ proptest! {
         // Una cámara imposible (mirar en la dirección de `up`) no es escena.
         prop_assume!(parsed.is_ok());
         compare(&parsed.unwrap().scene)?;
+    }
+
+    /// Lo mismo en las escenas que van por paquetes.
+    #[test]
+    fn los_paquetes_dan_los_mismos_bits(text in opaque_scene()) {
+        let parsed = parse_scene::<Scene>(&text, "opaca.txt");
+        prop_assume!(parsed.is_ok());
+        let scene = parsed.unwrap().scene;
+        let compiled = CompiledScene::compile(&scene).expect("se compila");
+        prop_assert!(compiled.traces_in_packets(), "va por paquetes");
+        compare(&scene)?;
     }
 }
 
