@@ -170,12 +170,32 @@ impl Color4 {
 }
 
 /// Lo que el paquete necesita de un objeto, por su número en la escena:
-/// si es esfera, su centro (o la normal del plano) y su material, copiado.
+/// si es esfera, su centro (o la normal del plano) y su material, copiado;
+/// y lo mismo repetido en los carriles, para el paquete cuyos rayos tocan
+/// todos este objeto ([`Look`]).
 #[derive(Debug, Clone, Copy)]
 struct Surface {
     sphere: bool,
     at: Vector3,
     material: Material,
+    look: Look,
+}
+
+/// Lo que se ve en cada carril: esfera o no (máscara), centro o normal, y
+/// los números del material que usa Phong.
+#[derive(Debug, Clone, Copy)]
+struct Look {
+    sphere: Lanes,
+    at: Vec4,
+    color: Color4,
+    diffuse: Lanes,
+    specular: Lanes,
+    reflect: Lanes,
+}
+
+/// Una máscara con todos los carriles encendidos (`true`) o apagados.
+fn mask(on: bool) -> f64 {
+    if on { f64::from_bits(u64::MAX) } else { 0.0 }
 }
 
 /// Una esfera del paquete, con cada número repetido en los cuatro
@@ -351,10 +371,23 @@ impl Packets {
             if material.transmit != 0.0 {
                 return None;
             }
+            let look = Look {
+                sphere: Lanes::splat(mask(sphere)),
+                at: Vec4::splat(at),
+                color: Color4 {
+                    r: Lanes::splat(material.color.r),
+                    g: Lanes::splat(material.color.g),
+                    b: Lanes::splat(material.color.b),
+                },
+                diffuse: Lanes::splat(material.diffuse),
+                specular: Lanes::splat(material.specular),
+                reflect: Lanes::splat(material.reflect),
+            };
             out.surfaces.push(Surface {
                 sphere,
                 at,
                 material,
+                look,
             });
         }
         out.lamps = scene
@@ -465,30 +498,62 @@ impl Packets {
         let point = o.add(d.scale(t));
         // Lo de cada carril: el objeto que tocó y su material.
         let objects = object.to_array();
-        let surface = |k: usize| &self.surfaces[objects[k] as usize];
-        let s: [&Surface; W] = std::array::from_fn(surface);
-        let gather = |f: &dyn Fn(&Surface) -> f64| Lanes::from(s.map(f));
-        let at = Vec4 {
-            x: gather(&|s| s.at.x),
-            y: gather(&|s| s.at.y),
-            z: gather(&|s| s.at.z),
+        let first = objects[hits.trailing_zeros() as usize];
+        // Casi siempre los cuatro rayos tocan el mismo objeto: entonces
+        // sus números ya están repetidos en los carriles.
+        let uniform = bits(object.cmp_eq(Lanes::splat(first))) & hits == hits;
+        let one = &self.surfaces[first as usize];
+        let s: [&Surface; W] = if uniform {
+            [one; W]
+        } else {
+            std::array::from_fn(|k| {
+                // Un carril sin choque mira el objeto del primero que chocó.
+                let at = if hits >> k & 1 != 0 {
+                    objects[k]
+                } else {
+                    first
+                };
+                &self.surfaces[at as usize]
+            })
         };
-        let sphere = Lanes::from(s.map(|s| {
-            if s.sphere {
-                f64::from_bits(u64::MAX)
+        let gathered;
+        let (look, normal) = if uniform {
+            let normal = if one.sphere {
+                point.sub(one.look.at).normalize()
             } else {
-                0.0
-            }
-        }));
-        let normal = Vec4::pick(sphere, point.sub(at).normalize(), at);
-        let color_of = Color4 {
-            r: gather(&|s| s.material.color.r),
-            g: gather(&|s| s.material.color.g),
-            b: gather(&|s| s.material.color.b),
+                one.look.at
+            };
+            (&one.look, normal)
+        } else {
+            let gather = |f: &dyn Fn(&Surface) -> f64| Lanes::from(s.map(f));
+            let at = Vec4 {
+                x: gather(&|s| s.at.x),
+                y: gather(&|s| s.at.y),
+                z: gather(&|s| s.at.z),
+            };
+            let look = Look {
+                sphere: gather(&|s| mask(s.sphere)),
+                at,
+                color: Color4 {
+                    r: gather(&|s| s.material.color.r),
+                    g: gather(&|s| s.material.color.g),
+                    b: gather(&|s| s.material.color.b),
+                },
+                diffuse: gather(&|s| s.material.diffuse),
+                specular: gather(&|s| s.material.specular),
+                reflect: gather(&|s| s.material.reflect),
+            };
+            let normal = Vec4::pick(look.sphere, point.sub(at).normalize(), at);
+            gathered = look;
+            (&gathered, normal)
         };
-        let diffuse = gather(&|s| s.material.diffuse);
-        let specular = gather(&|s| s.material.specular);
-        let reflect = gather(&|s| s.material.reflect);
+        let &Look {
+            color: color_of,
+            diffuse,
+            specular,
+            reflect,
+            ..
+        } = look;
         let zero = Lanes::ZERO;
         let facing = Vec4::pick(normal.dot(d).cmp_gt(zero), normal.neg(), normal);
         let view = d.neg();
@@ -644,13 +709,7 @@ impl CompiledScene {
                 .add(Vec4::splat(cam.vp))
                 .normalize();
             let taken = (count - first).min(W as u32) as usize;
-            let live = Lanes::from(std::array::from_fn(|k| {
-                if k < taken {
-                    f64::from_bits(u64::MAX)
-                } else {
-                    0.0
-                }
-            }));
+            let live = Lanes::from(std::array::from_fn(|k| mask(k < taken)));
             let colors = packets.radiance(Origin::Eye, d, live, 0, self.depth);
             for k in 0..taken {
                 sum += colors.lane(k);
