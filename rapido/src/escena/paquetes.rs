@@ -81,12 +81,21 @@ impl Vec4 {
         }
     }
 
+    /// `−v`: el bit de signo cambiado, como el `−` de `f64` (el `−` de
+    /// `wide` resta de cero, y `0 − 0` no da `−0`).
     #[inline(always)]
     fn neg(self) -> Vec4 {
+        self.flip(minus())
+    }
+
+    /// El vector con el signo cambiado en los carriles donde `sign` tiene
+    /// el bit de signo (`sign` es `−0.0` o `0.0` por carril).
+    #[inline(always)]
+    fn flip(self, sign: Lanes) -> Vec4 {
         Vec4 {
-            x: -self.x,
-            y: -self.y,
-            z: -self.z,
+            x: self.x ^ sign,
+            y: self.y ^ sign,
+            z: self.z ^ sign,
         }
     }
 
@@ -127,14 +136,26 @@ impl Color4 {
         b: Lanes::ZERO,
     };
 
-    /// `self + add` donde `mask` está encendida; `self` donde no (sin sumar
-    /// un cero: `−0 + 0` no da `−0`).
+    /// `self + add` donde `mask` está encendida; `self + 0` donde no. Un
+    /// color que se acumula desde [`Color4::BLACK`] nunca es `−0` (`x + y`
+    /// sólo da `−0` si los dos son `−0`), y para él sumar `+0` no cambia
+    /// nada: es `self` donde `mask` está apagada, sin mezclar.
     #[inline(always)]
     fn add_where(self, mask: Lanes, add: Color4) -> Color4 {
         Color4 {
-            r: mask.blend(self.r + add.r, self.r),
-            g: mask.blend(self.g + add.g, self.g),
-            b: mask.blend(self.b + add.b, self.b),
+            r: self.r + (add.r & mask),
+            g: self.g + (add.g & mask),
+            b: self.b + (add.b & mask),
+        }
+    }
+
+    /// `self + add` en todos los carriles.
+    #[inline(always)]
+    fn add(self, add: Color4) -> Color4 {
+        Color4 {
+            r: self.r + add.r,
+            g: self.g + add.g,
+            b: self.b + add.b,
         }
     }
 
@@ -311,6 +332,13 @@ pub(super) struct Packets {
 enum Origin {
     Eye,
     Lanes(Vec4),
+}
+
+/// `−0.0` en los carriles: con `^`, el `−x` de `f64` (cambia el bit de
+/// signo; el `−` de `wide` resta de cero).
+#[inline(always)]
+fn minus() -> Lanes {
+    Lanes::splat(-0.0)
 }
 
 /// Los carriles encendidos de una máscara, un bit por carril.
@@ -555,22 +583,31 @@ impl Packets {
             ..
         } = look;
         let zero = Lanes::ZERO;
-        let facing = Vec4::pick(normal.dot(d).cmp_gt(zero), normal.neg(), normal);
+        let sign = minus();
+        // `facing`: la normal hacia el rayo (`−n` si `n·d > 0`).
+        let nd = normal.dot(d);
+        let facing = normal.flip(nd.cmp_gt(zero) & sign);
         let view = d.neg();
-        let max_abs = point.x.abs().max(point.y.abs()).max(point.z.abs());
+        // `fast_max` no es el `max` de `f64` si hay un NaN; pero con un NaN
+        // en el punto el color no depende de `lift` (la luz y el reflejo
+        // salen NaN y no suman nada), así que da lo mismo.
+        let max_abs = point
+            .x
+            .abs()
+            .fast_max(point.y.abs())
+            .fast_max(point.z.abs());
         let lift = Lanes::splat(OFFSET_SCALE) * (max_abs + t);
-        let away = |toward: Vec4| {
-            Vec4::pick(
-                normal.dot(toward).cmp_ge(zero),
-                point.add(normal.scale(lift)),
-                point.sub(normal.scale(lift)),
-            )
-        };
-        let origin = away(view);
+        // El punto despegado hacia el lado de `n` en que `n·toward ≥ 0`
+        // marca: `p + n·lift`, o `p − n·lift`, que es `p + (−n)·lift` bit
+        // por bit.
+        let away = |ahead: Lanes| point.add(normal.flip(sign & !ahead).scale(lift));
+        // `n·(−d) = −(n·d)` exactamente: `n·view ≥ 0` es `n·d ≤ 0`.
+        let origin = away(nd.cmp_le(zero));
         let mut color = Color4::BLACK;
         for lamp in &self.lamps {
             match *lamp {
-                Lamp::Ambient(c) => color = color.add_where(hit, Color4::times(c, color_of)),
+                // Los carriles sin choque se borran al final.
+                Lamp::Ambient(c) => color = color.add(Color4::times(c, color_of)),
                 Lamp::Point(position, c, ref cones) => {
                     let l = Vec4::splat(position).sub(point).normalize();
                     let cos = facing.dot(l);
@@ -617,9 +654,9 @@ impl Packets {
             }
         }
         let local = Color4 {
-            r: hit.blend(color.r, zero),
-            g: hit.blend(color.g, zero),
-            b: hit.blend(color.b, zero),
+            r: color.r & hit,
+            g: color.g & hit,
+            b: color.b & hit,
         };
         if depth >= max_depth {
             return local;
@@ -630,7 +667,7 @@ impl Packets {
         }
         let direction = d.sub(facing.scale(Lanes::splat(2.0) * d.dot(facing)));
         let next = self.radiance(
-            Origin::Lanes(away(direction)),
+            Origin::Lanes(away(normal.dot(direction).cmp_ge(zero))),
             direction.normalize(),
             bounce,
             depth + 1,
@@ -660,7 +697,7 @@ fn sphere_distance(f: Vec4, ff: Lanes, r2: Lanes, d: Vec4, limit: Lanes) -> Opti
     }
     let across = f.sub(d.scale(fd));
     let disc = r2 - across.dot(across);
-    let q = -(fd + disc.sqrt().copysign(fd));
+    let q = (fd + disc.sqrt().copysign(fd)) ^ minus();
     let p = c / q;
     let ordered = p.cmp_le(q);
     let lo = ordered.blend(p, q);
@@ -678,7 +715,7 @@ fn sphere_distance(f: Vec4, ff: Lanes, r2: Lanes, d: Vec4, limit: Lanes) -> Opti
 fn plane_distance(n: Vec4, at: Lanes, d: Vec4, limit: Lanes) -> Lanes {
     let zero = Lanes::ZERO;
     let toward = n.dot(d);
-    let t = -at / toward;
+    let t = (at ^ minus()) / toward;
     let valid = toward.cmp_ne(zero) & t.cmp_gt(zero) & t.cmp_lt(limit);
     valid.blend(t, Lanes::splat(NONE))
 }
