@@ -324,6 +324,20 @@ pub(super) struct Packets {
     flats: Vec<Flat>,
     surfaces: Vec<Surface>,
     lamps: Vec<Lamp>,
+    /// Las muestras de un píxel, de cuatro en cuatro.
+    groups: Vec<Group>,
+}
+
+/// Cuatro muestras de un píxel: su desplazamiento dentro del píxel,
+/// `(i + 0.5)·paso` y `(j + 0.5)·paso` por carril (la muestra `(i, j)` en
+/// el orden de la Práctica IX), los carriles que cuentan (un carril de más
+/// repite la última muestra) y cuántos son.
+#[derive(Debug, Clone, Copy)]
+struct Group {
+    dx: Lanes,
+    dy: Lanes,
+    live: Lanes,
+    taken: usize,
 }
 
 /// El origen de los rayos de un paquete: el ojo (con `f` y `n·o + d` ya
@@ -367,6 +381,7 @@ impl Packets {
             flats: Vec::new(),
             surfaces: Vec::new(),
             lamps: Vec::new(),
+            groups: Vec::new(),
         };
         for (i, o) in scene.objects.iter().enumerate() {
             let (sphere, at, material) = match o {
@@ -431,6 +446,27 @@ impl Packets {
                         .map(|&(c, r2)| Cone::new(l.position, c, r2, true))
                         .collect(),
                 ),
+            })
+            .collect();
+        let n = scene.oversampling;
+        let (count, step) = (n * n, 1.0 / f64::from(n));
+        out.groups = (0..count)
+            .step_by(W)
+            .map(|first| {
+                let (mut dx, mut dy) = ([0.0; W], [0.0; W]);
+                for k in 0..W {
+                    let sample = (first + k as u32).min(count - 1);
+                    let (i, j) = (sample / n, sample % n);
+                    dx[k] = (f64::from(i) + 0.5) * step;
+                    dy[k] = (f64::from(j) + 0.5) * step;
+                }
+                let taken = (count - first).min(W as u32) as usize;
+                Group {
+                    dx: Lanes::from(dx),
+                    dy: Lanes::from(dy),
+                    live: Lanes::from(std::array::from_fn(|k| mask(k < taken))),
+                    taken,
+                }
             })
             .collect();
         Some(out)
@@ -725,34 +761,22 @@ impl CompiledScene {
     /// cuatro en cuatro: las mismas muestras, en el mismo orden y con las
     /// mismas cuentas que el `render_pixel` escalar.
     pub(super) fn render_pixel_in_packets(&self, packets: &Packets, x: usize, y: usize) -> Color {
-        let n = self.oversampling;
-        let count = n * n;
-        let step = 1.0 / f64::from(n);
         let cam = &self.camera;
+        let (x, y) = (Lanes::splat(x as f64), Lanes::splat(y as f64));
         let mut sum = Color::BLACK;
-        for first in (0..count).step_by(W) {
-            let (mut sx, mut sy) = ([0.0; W], [0.0; W]);
-            for k in 0..W {
-                // Un carril de más repite la última muestra (y no cuenta).
-                let sample = (first + k as u32).min(count - 1);
-                let (i, j) = (sample / n, sample % n);
-                sx[k] = x as f64 + (f64::from(i) + 0.5) * step;
-                sy[k] = y as f64 + (f64::from(j) + 0.5) * step;
-            }
-            let (sx, sy) = (Lanes::from(sx), Lanes::from(sy));
+        for group in &packets.groups {
+            let (sx, sy) = (x + group.dx, y + group.dy);
             let d = Vec4::splat(cam.vhor)
                 .scale(sx)
                 .add(Vec4::splat(cam.vver).scale(sy))
                 .add(Vec4::splat(cam.vp))
                 .normalize();
-            let taken = (count - first).min(W as u32) as usize;
-            let live = Lanes::from(std::array::from_fn(|k| mask(k < taken)));
-            let colors = packets.radiance(Origin::Eye, d, live, 0, self.depth);
-            for k in 0..taken {
+            let colors = packets.radiance(Origin::Eye, d, group.live, 0, self.depth);
+            for k in 0..group.taken {
                 sum += colors.lane(k);
             }
         }
-        let n = f64::from(n);
+        let n = f64::from(self.oversampling);
         sum / (n * n)
     }
 }
