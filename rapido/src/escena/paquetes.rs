@@ -529,9 +529,7 @@ impl Packets {
                 continue;
             }
             let f = origin.sub(ball.center);
-            if let Some(t) = sphere_distance(f, f.dot(f), ball.r2, to, limit) {
-                blocked |= t.cmp_ne(Lanes::splat(NONE));
-            }
+            blocked |= sphere_blocks(f, f.dot(f), ball.r2, to, limit);
             if want & !bits(blocked) == 0 {
                 return blocked;
             }
@@ -713,15 +711,21 @@ impl Packets {
     }
 }
 
-/// La distancia de los cuatro rayos `(o, d)` a una esfera en `(0, limit)`,
-/// o [`NONE`], por carril: las dos etapas de la prueba escalar (el
-/// descarte de `Block::survivors` y la raíz de `exact_root`) con las
-/// mismas cuentas. `f = o − c`, `ff = f·f`. `None` si el descarte deja
-/// fuera los cuatro carriles (todos darían [`NONE`]).
+/// Las raíces de los cuatro rayos `(o, d)` en una esfera, por carril: las
+/// dos etapas de la prueba escalar (el descarte de `Block::survivors` y la
+/// raíz de `exact_root`) con las mismas cuentas. `f = o − c`, `ff = f·f`.
+/// Devuelve las dos raíces `(lo, hi)` y los carriles descartados; `None`
+/// si el descarte deja fuera los cuatro (todos darían [`NONE`]).
+///
+/// Las raíces salen ordenadas como en `exact_root` con `minpd`/`maxpd`
+/// en vez de la comparación `p <= q`: dan lo mismo salvo en el signo de
+/// un cero (y un cero nunca está en `(0, limit)`) y con un NaN (los dos
+/// eligen `q` para `lo` y `p` para `hi`). Un discriminante negativo da
+/// NaN en las dos raíces, y `q = 0` da `±0` y `p = c/0` (infinito o NaN):
+/// ninguna cae en `(0, limit)`, como el [`NONE`] de la prueba escalar.
 #[inline(always)]
-fn sphere_distance(f: Vec4, ff: Lanes, r2: Lanes, d: Vec4, limit: Lanes) -> Option<Lanes> {
+fn sphere_roots(f: Vec4, ff: Lanes, r2: Lanes, d: Vec4) -> Option<(Lanes, Lanes, Lanes)> {
     let zero = Lanes::ZERO;
-    let none = Lanes::splat(NONE);
     let fd = f.dot(d);
     let c = ff - r2;
     let fd2 = fd * fd;
@@ -733,16 +737,36 @@ fn sphere_distance(f: Vec4, ff: Lanes, r2: Lanes, d: Vec4, limit: Lanes) -> Opti
     }
     let across = f.sub(d.scale(fd));
     let disc = r2 - across.dot(across);
-    let q = (fd + disc.sqrt().copysign(fd)) ^ minus();
+    // `√disc` no tiene signo (o es NaN): `copysign` es cambiarle el signo
+    // donde `fd` lo tiene.
+    let q = (fd + (disc.sqrt() ^ (fd & minus()))) ^ minus();
     let p = c / q;
-    let ordered = p.cmp_le(q);
-    let lo = ordered.blend(p, q);
-    let hi = ordered.blend(q, p);
+    Some((p.fast_min(q), q.fast_max(p), cut))
+}
+
+/// La distancia de los cuatro rayos a una esfera en `(0, limit)`, o
+/// [`NONE`], por carril, como la prueba escalar (ver [`sphere_roots`]).
+/// `None` si el descarte deja fuera los cuatro carriles.
+#[inline(always)]
+fn sphere_distance(f: Vec4, ff: Lanes, r2: Lanes, d: Vec4, limit: Lanes) -> Option<Lanes> {
+    let (lo, hi, cut) = sphere_roots(f, ff, r2, d)?;
+    let zero = Lanes::ZERO;
+    let none = Lanes::splat(NONE);
     let inside = |t: Lanes| t.cmp_gt(zero) & t.cmp_lt(limit);
     let t = inside(lo).blend(lo, inside(hi).blend(hi, none));
-    // Fuera: los descartados, el discriminante negativo (o NaN) y `q = 0`.
-    let valid = disc.cmp_ge(zero) & !cut & q.cmp_ne(zero);
-    Some(valid.blend(t, none))
+    Some(cut.blend(none, t))
+}
+
+/// Los carriles cuyo rayo toca la esfera en `(0, limit)`: los que no
+/// darían [`NONE`] en [`sphere_distance`].
+#[inline(always)]
+fn sphere_blocks(f: Vec4, ff: Lanes, r2: Lanes, d: Vec4, limit: Lanes) -> Lanes {
+    let Some((lo, hi, cut)) = sphere_roots(f, ff, r2, d) else {
+        return Lanes::ZERO;
+    };
+    let zero = Lanes::ZERO;
+    let inside = |t: Lanes| t.cmp_gt(zero) & t.cmp_lt(limit);
+    (inside(lo) | inside(hi)) & !cut
 }
 
 /// La distancia de los cuatro rayos a un plano `n·p + d = 0` en
