@@ -81,15 +81,10 @@ impl Vec4 {
         }
     }
 
-    /// `−v`: el bit de signo cambiado, como el `−` de `f64` (el `−` de
-    /// `wide` resta de cero, y `0 − 0` no da `−0`).
-    #[inline(always)]
-    fn neg(self) -> Vec4 {
-        self.flip(minus())
-    }
-
     /// El vector con el signo cambiado en los carriles donde `sign` tiene
-    /// el bit de signo (`sign` es `−0.0` o `0.0` por carril).
+    /// el bit de signo (`sign` es `−0.0` o `0.0` por carril): `−v` bit por
+    /// bit, como el `−` de `f64` (el `−` de `wide` resta de cero, y
+    /// `0 − 0` no da `−0`).
     #[inline(always)]
     fn flip(self, sign: Lanes) -> Vec4 {
         Vec4 {
@@ -234,13 +229,16 @@ struct Ball {
 }
 
 /// Un plano del paquete, repetido en los cuatro carriles: normal,
-/// término `d`, número de objeto y `n·ojo + d`.
+/// término `d`, número de objeto y `n·ojo + d`. `ties`: si un empate con
+/// un objeto que se prueba antes (una esfera, o un plano anterior) lo
+/// puede ganar, porque alguno de ellos va después en la escena.
 #[derive(Debug, Clone, Copy)]
 struct Flat {
     normal: Vec4,
     offset: Lanes,
     object: Lanes,
     from_eye: Lanes,
+    ties: bool,
 }
 
 /// Una luz del paquete. La puntual lleva, por esfera, el cono que la
@@ -326,6 +324,8 @@ pub(super) struct Packets {
     lamps: Vec<Lamp>,
     /// Las muestras de un píxel, de cuatro en cuatro.
     groups: Vec<Group>,
+    /// `vhor`, `vver` y `vp` de la cámara, repetidos en los carriles.
+    camera: [Vec4; 3],
 }
 
 /// Cuatro muestras de un píxel: su desplazamiento dentro del píxel,
@@ -382,6 +382,7 @@ impl Packets {
             surfaces: Vec::new(),
             lamps: Vec::new(),
             groups: Vec::new(),
+            camera: [scene.camera.vhor, scene.camera.vver, scene.camera.vp].map(Vec4::splat),
         };
         for (i, o) in scene.objects.iter().enumerate() {
             let (sphere, at, material) = match o {
@@ -406,6 +407,7 @@ impl Packets {
                         offset: Lanes::splat(p.distance),
                         object: Lanes::splat(i as f64),
                         from_eye: Lanes::splat(p.normal.dot(eye) + p.distance),
+                        ties: false,
                     });
                     (false, p.normal, p.material)
                 }
@@ -448,6 +450,16 @@ impl Packets {
                 ),
             })
             .collect();
+        // Un plano puede ganar un empate si alguna esfera va después de él
+        // en la escena (los planos anteriores van antes: no ganan).
+        let last_sphere = out
+            .balls
+            .iter()
+            .map(|b| b.object.as_array_ref()[0])
+            .fold(-1.0, f64::max);
+        for flat in &mut out.flats {
+            flat.ties = flat.object.as_array_ref()[0] < last_sphere;
+        }
         let n = scene.oversampling;
         let (count, step) = (n * n, 1.0 / f64::from(n));
         out.groups = (0..count)
@@ -508,9 +520,15 @@ impl Packets {
                 Origin::Eye => flat.from_eye,
                 Origin::Lanes(o) => n.dot(o) + flat.offset,
             };
-            let t = plane_distance(n, at, d, limit);
+            // `t < best_t` ya dice `t < limit`, y un empate en `∞` no
+            // puede ganar (sin choque, `best_object` es 0).
+            let t = plane_crossing(n, at, d);
             let object = flat.object;
-            let wins = t.cmp_lt(best_t) | (t.cmp_eq(best_t) & object.cmp_lt(best_object));
+            let mut wins = t.cmp_lt(best_t);
+            if flat.ties {
+                wins |= t.cmp_eq(best_t) & object.cmp_lt(best_object);
+            }
+            wins &= t.cmp_gt(zero);
             best_t = wins.blend(t, best_t);
             best_object = wins.blend(object, best_object);
         }
@@ -621,7 +639,6 @@ impl Packets {
         // `facing`: la normal hacia el rayo (`−n` si `n·d > 0`).
         let nd = normal.dot(d);
         let facing = normal.flip(nd.cmp_gt(zero) & sign);
-        let view = d.neg();
         // `fast_max` no es el `max` de `f64` si hay un NaN; pero con un NaN
         // en el punto el color no depende de `lift` (la luz y el reflejo
         // salen NaN y no suman nada), así que da lo mismo.
@@ -635,7 +652,8 @@ impl Packets {
         // marca: `p + n·lift`, o `p − n·lift`, que es `p + (−n)·lift` bit
         // por bit.
         let away = |ahead: Lanes| point.add(normal.flip(sign & !ahead).scale(lift));
-        // `n·(−d) = −(n·d)` exactamente: `n·view ≥ 0` es `n·d ≤ 0`.
+        // `view = −d` y `n·(−d) = −(n·d)` exactamente: `n·view ≥ 0` es
+        // `n·d ≤ 0`.
         let origin = away(nd.cmp_le(zero));
         let mut color = Color4::BLACK;
         for lamp in &self.lamps {
@@ -665,7 +683,8 @@ impl Packets {
                         color = color
                             .add_where(diffusing, Color4::times(c, color_of).scale(diffuse * cos));
                     }
-                    let rv = facing.scale(Lanes::splat(2.0) * cos).sub(l).dot(view);
+                    // `a·view = a·(−d) = −(a·d)` bit por bit.
+                    let rv = facing.scale(Lanes::splat(2.0) * cos).sub(l).dot(d) ^ sign;
                     let shining = lit & specular.cmp_gt(zero) & rv.cmp_gt(zero);
                     let shine = bits(shining);
                     if shine != 0 {
@@ -773,11 +792,16 @@ fn sphere_blocks(f: Vec4, ff: Lanes, r2: Lanes, d: Vec4, limit: Lanes) -> Lanes 
 /// `(0, limit)`, o [`NONE`], como la escalar; `at` es `n·o + d`.
 #[inline(always)]
 fn plane_distance(n: Vec4, at: Lanes, d: Vec4, limit: Lanes) -> Lanes {
-    let zero = Lanes::ZERO;
-    let toward = n.dot(d);
-    let t = (at ^ minus()) / toward;
-    let valid = toward.cmp_ne(zero) & t.cmp_gt(zero) & t.cmp_lt(limit);
-    valid.blend(t, Lanes::splat(NONE))
+    let t = plane_crossing(n, at, d);
+    (t.cmp_gt(Lanes::ZERO) & t.cmp_lt(limit)).blend(t, Lanes::splat(NONE))
+}
+
+/// `−(n·o + d)/(n·dir)` por carril, sin mirar si cae en `(0, limit)`. La
+/// prueba escalar descarta `n·dir = 0`; aquí no hace falta: da `±∞` o
+/// NaN, y ninguno de los dos está en `(0, limit)`.
+#[inline(always)]
+fn plane_crossing(n: Vec4, at: Lanes, d: Vec4) -> Lanes {
+    (at ^ minus()) / n.dot(d)
 }
 
 impl CompiledScene {
@@ -785,15 +809,15 @@ impl CompiledScene {
     /// cuatro en cuatro: las mismas muestras, en el mismo orden y con las
     /// mismas cuentas que el `render_pixel` escalar.
     pub(super) fn render_pixel_in_packets(&self, packets: &Packets, x: usize, y: usize) -> Color {
-        let cam = &self.camera;
+        let cam = &packets.camera;
         let (x, y) = (Lanes::splat(x as f64), Lanes::splat(y as f64));
         let mut sum = Color::BLACK;
         for group in &packets.groups {
             let (sx, sy) = (x + group.dx, y + group.dy);
-            let d = Vec4::splat(cam.vhor)
+            let d = cam[0]
                 .scale(sx)
-                .add(Vec4::splat(cam.vver).scale(sy))
-                .add(Vec4::splat(cam.vp))
+                .add(cam[1].scale(sy))
+                .add(cam[2])
                 .normalize();
             let colors = packets.radiance(Origin::Eye, d, group.live, 0, self.depth);
             for k in 0..group.taken {
