@@ -684,8 +684,12 @@ impl Packets {
                             .add_where(diffusing, Color4::times(c, color_of).scale(diffuse * cos));
                     }
                     // `a·view = a·(−d) = −(a·d)` bit por bit.
+                    let glossy = lit & specular.cmp_gt(zero);
+                    if bits(glossy) == 0 {
+                        continue;
+                    }
                     let rv = facing.scale(Lanes::splat(2.0) * cos).sub(l).dot(d) ^ sign;
-                    let shining = lit & specular.cmp_gt(zero) & rv.cmp_gt(zero);
+                    let shining = glossy & rv.cmp_gt(zero);
                     let shine = bits(shining);
                     if shine != 0 {
                         let rv = rv.to_array();
