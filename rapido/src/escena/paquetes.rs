@@ -246,7 +246,7 @@ struct Flat {
 #[derive(Debug, Clone)]
 enum Lamp {
     Ambient(Color),
-    Point(Vector3, Color, Vec<Cone>),
+    Point(Vector3, Color, Box<Shade>),
 }
 
 /// El cono de direcciones, vistas desde una luz puntual, en el que una
@@ -263,6 +263,72 @@ struct Cone {
     axis: Vec4,
     cos_min: Lanes,
     far: Lanes,
+}
+
+/// Los conos de sombra de una luz puntual: el de cada esfera, y el de la
+/// esfera que las envuelve a todas ([`Bound`]), si lo hay: un rayo de sombra
+/// fuera de él no toca ninguna (cada esfera está dentro de la envolvente,
+/// y su cono dentro del de la envolvente).
+#[derive(Debug, Clone)]
+struct Shade {
+    cones: Vec<Cone>,
+    group: Option<Cone>,
+}
+
+/// Una esfera que envuelve a todas las de la escena: centro y
+/// `(R·(1 + 10⁻⁶))²`, repetidos en los carriles. Un rayo que pasa a más de
+/// `R·(1 + 10⁻⁶)` de su centro (más un margen proporcional a la distancia
+/// del origen al centro, ver [`Bound::misses`]) no toca ninguna esfera:
+/// la prueba exacta de cada una se equivoca en mucho menos.
+/// `at` y `radius2` son el centro y `R'²` sin repetir.
+#[derive(Debug, Clone, Copy)]
+struct Bound {
+    center: Vec4,
+    r2: Lanes,
+    at: Vector3,
+    radius2: f64,
+}
+
+impl Bound {
+    /// La envolvente de las esferas `(centro, r²)`: el centro de su caja y
+    /// el mayor `|c − centro| + r`. `None` con menos de dos esferas.
+    fn new(spheres: &[(Vector3, f64)]) -> Option<Bound> {
+        if spheres.len() < 2 {
+            return None;
+        }
+        let far = Vector3::new(f64::INFINITY, f64::INFINITY, f64::INFINITY);
+        let (mut lo, mut hi) = (far, -far);
+        for &(c, r2) in spheres {
+            let r = r2.sqrt();
+            lo = Vector3::new(lo.x.min(c.x - r), lo.y.min(c.y - r), lo.z.min(c.z - r));
+            hi = Vector3::new(hi.x.max(c.x + r), hi.y.max(c.y + r), hi.z.max(c.z + r));
+        }
+        let center = (lo + hi) * 0.5;
+        let radius = spheres
+            .iter()
+            .map(|&(c, r2)| (c - center).module() + r2.sqrt())
+            .fold(0.0, f64::max);
+        let grown = radius * (1.0 + 1e-6);
+        (grown.is_finite() && center.is_finite()).then(|| Bound {
+            center: Vec4::splat(center),
+            r2: Lanes::splat(grown * grown),
+            at: center,
+            radius2: grown * grown,
+        })
+    }
+
+    /// Los carriles cuyo rayo `(o, d)` pasa lejos de la envolvente: con
+    /// `g = centro − o` y `s = max(g·d, 0)`, el cuadrado de la distancia del
+    /// centro al rayo, `g·g − s²`, pasa de `R'² + 10⁻¹²·g·g`. El término
+    /// `10⁻¹²·g·g` da un margen de al menos `2.5·10⁻¹³·|g|` en la distancia,
+    /// cientos de veces el error de la prueba exacta (unos `10⁻¹⁵·|f|`).
+    #[inline(always)]
+    fn misses(&self, o: Vec4, d: Vec4) -> Lanes {
+        let g = self.center.sub(o);
+        let gg = g.dot(g);
+        let s = g.dot(d).fast_max(Lanes::ZERO);
+        (gg - s * s).cmp_gt(self.r2 + gg * Lanes::splat(1e-12))
+    }
 }
 
 /// El margen del coseno de un [`Cone`]: la prueba exacta tiene errores
@@ -319,6 +385,8 @@ impl Cone {
 pub(super) struct Packets {
     eye: Vector3,
     balls: Vec<Ball>,
+    /// La envolvente de las esferas, para los rayos que no salen del ojo.
+    bound: Option<Bound>,
     flats: Vec<Flat>,
     surfaces: Vec<Surface>,
     lamps: Vec<Lamp>,
@@ -378,6 +446,7 @@ impl Packets {
         let mut out = Packets {
             eye,
             balls: Vec::new(),
+            bound: None,
             flats: Vec::new(),
             surfaces: Vec::new(),
             lamps: Vec::new(),
@@ -435,6 +504,7 @@ impl Packets {
                 look,
             });
         }
+        out.bound = Bound::new(&spheres);
         out.lamps = scene
             .lights
             .iter()
@@ -443,10 +513,17 @@ impl Packets {
                 LightType::Point => Lamp::Point(
                     l.position,
                     l.color,
-                    spheres
-                        .iter()
-                        .map(|&(c, r2)| Cone::new(l.position, c, r2, true))
-                        .collect(),
+                    Box::new(Shade {
+                        cones: spheres
+                            .iter()
+                            .map(|&(c, r2)| Cone::new(l.position, c, r2, true))
+                            .collect(),
+                        // Sin cono (la luz dentro de la envolvente), no sirve.
+                        group: out.bound.and_then(|b| {
+                            let cone = Cone::new(l.position, b.at, b.radius2, true);
+                            (cone.cos_min.as_array_ref()[0] > -2.0).then_some(cone)
+                        }),
+                    }),
                 ),
             })
             .collect();
@@ -489,12 +566,16 @@ impl Packets {
     /// [`NONE`]) y el número de objeto por carril. Esferas en su orden y
     /// luego planos; un empate lo gana el objeto que va antes.
     #[inline(always)]
-    fn nearest(&self, o: Origin, d: Vec4) -> (Lanes, Lanes) {
+    fn nearest(&self, o: Origin, d: Vec4, live: Lanes) -> (Lanes, Lanes) {
         let limit = Lanes::splat(NONE);
         let zero = Lanes::ZERO;
         let mut best_t = limit;
         let mut best_object = zero;
-        for ball in &self.balls {
+        let balls = match (o, self.bound) {
+            (Origin::Lanes(o), Some(bound)) if bits(live & !bound.misses(o, d)) == 0 => &[][..],
+            _ => &self.balls[..],
+        };
+        for ball in balls {
             let (f, ff) = match o {
                 Origin::Eye => {
                     if bits(ball.eye_cone.may_hit(d)) == 0 {
@@ -539,10 +620,14 @@ impl Packets {
     /// segmento de `origin` a la luz, con `to` su dirección unitaria y
     /// `limit` su largo. Todos los objetos son opacos: basta uno.
     #[inline(always)]
-    fn blocked(&self, origin: Vec4, to: Vec4, limit: Lanes, need: Lanes, cones: &[Cone]) -> Lanes {
+    fn blocked(&self, origin: Vec4, to: Vec4, limit: Lanes, need: Lanes, shade: &Shade) -> Lanes {
         let mut blocked = Lanes::ZERO;
         let want = bits(need);
-        for (ball, cone) in self.balls.iter().zip(cones) {
+        let balls = match shade.group {
+            Some(cone) if want & bits(cone.may_block(to, limit)) == 0 => &[][..],
+            _ => &self.balls[..],
+        };
+        for (ball, cone) in balls.iter().zip(&shade.cones) {
             if want & !bits(blocked) & bits(cone.may_block(to, limit)) == 0 {
                 continue;
             }
@@ -564,7 +649,7 @@ impl Packets {
     /// los carriles de `live` (en los demás, lo que salga): Phong y el
     /// reflejo, como [`CompiledScene::radiance`] sin la refracción.
     fn radiance(&self, o: Origin, d: Vec4, live: Lanes, depth: u32, max_depth: u32) -> Color4 {
-        let (t, object) = self.nearest(o, d);
+        let (t, object) = self.nearest(o, d, live);
         let hit = live & t.cmp_ne(Lanes::splat(NONE));
         let hits = bits(hit);
         if hits == 0 {
@@ -660,7 +745,7 @@ impl Packets {
             match *lamp {
                 // Los carriles sin choque se borran al final.
                 Lamp::Ambient(c) => color = color.add(Color4::times(c, color_of)),
-                Lamp::Point(position, c, ref cones) => {
+                Lamp::Point(position, c, ref shade) => {
                     let l = Vec4::splat(position).sub(point).normalize();
                     let cos = facing.dot(l);
                     let need = hit & cos.cmp_gt(zero);
@@ -674,7 +759,7 @@ impl Packets {
                         y: to_light.y / limit,
                         z: to_light.z / limit,
                     };
-                    let lit = need & !self.blocked(origin, to, limit, need, cones);
+                    let lit = need & !self.blocked(origin, to, limit, need, shade);
                     if bits(lit) == 0 {
                         continue;
                     }
