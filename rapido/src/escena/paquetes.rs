@@ -463,7 +463,7 @@ impl Packets {
                     out.balls.push(Ball {
                         center: Vec4::splat(s.center),
                         r2: Lanes::splat(r2),
-                        object: Lanes::splat(i as f64),
+                        object: Lanes::splat(number(i)),
                         eye_f: Vec4::splat(f),
                         eye_ff: Lanes::splat(f.x * f.x + f.y * f.y + f.z * f.z),
                         eye_cone: Cone::new(eye, s.center, r2, false),
@@ -474,7 +474,7 @@ impl Packets {
                     out.flats.push(Flat {
                         normal: Vec4::splat(p.normal),
                         offset: Lanes::splat(p.distance),
-                        object: Lanes::splat(i as f64),
+                        object: Lanes::splat(number(i)),
                         from_eye: Lanes::splat(p.normal.dot(eye) + p.distance),
                         ties: false,
                     });
@@ -667,7 +667,7 @@ impl Packets {
         // Casi siempre los cuatro rayos tocan el mismo objeto: entonces
         // sus números ya están repetidos en los carriles.
         let uniform = bits(object.cmp_eq(Lanes::splat(first))) & hits == hits;
-        let one = &self.surfaces[first as usize];
+        let one = &self.surfaces[first.to_bits() as usize];
         let s: [&Surface; W] = if uniform {
             [one; W]
         } else {
@@ -678,7 +678,7 @@ impl Packets {
                 } else {
                     first
                 };
-                &self.surfaces[at as usize]
+                &self.surfaces[at.to_bits() as usize]
             })
         };
         let gathered;
@@ -916,4 +916,12 @@ impl CompiledScene {
         let n = f64::from(self.oversampling);
         sum / (n * n)
     }
+}
+
+/// El número de objeto `i` como `f64` para los carriles: el `f64` cuyos
+/// bits son `i` (un subnormal; `0` es `+0.0`). Se compara como número
+/// (`a < b` si `i < j`), se mezcla como bits, y `to_bits` lo devuelve sin
+/// convertir.
+fn number(i: usize) -> f64 {
+    f64::from_bits(i as u64)
 }
