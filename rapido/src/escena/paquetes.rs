@@ -11,6 +11,14 @@
 //! Sólo para escenas sin transparencias (`transmit == 0` en todos los
 //! objetos): la sombra es entonces 0 o 1, y cada rayo tiene a lo sumo un
 //! hijo, el reflejo. Lo decide [`Packets::compile`].
+//!
+//! Además de trazar cuatro rayos por instrucción, el paquete se ahorra
+//! pruebas que la cuenta exacta daría por perdidas, siempre con un margen
+//! mucho mayor que sus errores de redondeo: los conos de dirección de cada
+//! esfera vistos desde el ojo y desde cada luz ([`Cone`]), y una esfera
+//! que envuelve a todas ([`Bound`]), con su cono desde cada luz. Una
+//! esfera que el paquete se salta es una que, en cada carril, la prueba
+//! exacta no habría tocado: los colores no cambian.
 
 use super::{CompiledScene, NONE};
 use practica1_vector::Vector3;
@@ -105,7 +113,7 @@ impl Vec4 {
         }
     }
 
-    /// `self` donde `mask` está encendida, `other` donde no.
+    /// `this` donde `mask` está encendida, `other` donde no.
     #[inline(always)]
     fn pick(mask: Lanes, this: Vec4, other: Vec4) -> Vec4 {
         Vec4 {
@@ -215,9 +223,10 @@ fn mask(on: bool) -> f64 {
 }
 
 /// Una esfera del paquete, con cada número repetido en los cuatro
-/// carriles: centro, `r²`, número de objeto (en `f64`, para compararlo por
-/// carril), `f = ojo − c` y `f·f` desde el ojo, y el cono de direcciones
-/// desde el ojo en el que puede estar la esfera (ver [`Cone`]).
+/// carriles: centro, `r²`, número de objeto (como lo escribe [`number`],
+/// para compararlo por carril), `f = ojo − c` y `f·f` desde el ojo, y el
+/// cono de direcciones desde el ojo en el que puede estar la esfera (ver
+/// [`Cone`]).
 #[derive(Debug, Clone, Copy)]
 struct Ball {
     center: Vec4,
@@ -241,23 +250,24 @@ struct Flat {
     ties: bool,
 }
 
-/// Una luz del paquete. La puntual lleva, por esfera, el cono que la
-/// esfera tapa visto desde la luz ([`Cone`]).
+/// Una luz del paquete. La puntual lleva sus conos de sombra
+/// ([`Shade`]).
 #[derive(Debug, Clone)]
 enum Lamp {
     Ambient(Color),
     Point(Vector3, Color, Box<Shade>),
 }
 
-/// El cono de direcciones, vistas desde una luz puntual, en el que una
-/// esfera puede tapar la luz: el rayo de sombra de un punto cuya dirección
+/// El cono de direcciones, vistas desde una luz puntual (o desde el ojo),
+/// en el que está una esfera: el rayo de sombra de un punto cuya dirección
 /// hacia la luz, `to`, cumple `to·axis < cos_min` (y que no está lejísimos:
 /// `limit < far`) pasa lejos de la esfera, y la prueba exacta daría
 /// [`NONE`]. `axis = (luz − c)/D` con `D = |luz − c|`; `cos_min` es el
 /// coseno del semiángulo del cono, `√(D² − r²)/D`, menos un margen
 /// (`CONE_MARGIN`) mucho mayor que los errores de redondeo de las dos
 /// cuentas. Una luz dentro de la esfera o casi en su superficie no tiene
-/// cono: `cos_min = −2`, se prueba siempre.
+/// cono: `cos_min = −2`, se prueba siempre. Desde el ojo, los rayos salen
+/// del vértice: ver [`Cone::new`].
 #[derive(Debug, Clone, Copy)]
 struct Cone {
     axis: Vec4,
@@ -279,8 +289,8 @@ struct Shade {
 /// `(R·(1 + 10⁻⁶))²`, repetidos en los carriles. Un rayo que pasa a más de
 /// `R·(1 + 10⁻⁶)` de su centro (más un margen proporcional a la distancia
 /// del origen al centro, ver [`Bound::misses`]) no toca ninguna esfera:
-/// la prueba exacta de cada una se equivoca en mucho menos.
-/// `at` y `radius2` son el centro y `R'²` sin repetir.
+/// la prueba exacta de cada una se equivoca en mucho menos. `at` y
+/// `radius2` son el centro y `R'² = (R·(1 + 10⁻⁶))²` sin repetir.
 #[derive(Debug, Clone, Copy)]
 struct Bound {
     center: Vec4,
@@ -616,9 +626,10 @@ impl Packets {
         (best_t, best_object)
     }
 
-    /// Los carriles de `need` cuya luz, en `light`, tapa algún objeto: el
-    /// segmento de `origin` a la luz, con `to` su dirección unitaria y
-    /// `limit` su largo. Todos los objetos son opacos: basta uno.
+    /// Los carriles (de los de `need`; los demás no importan) cuya luz
+    /// tapa algún objeto: el segmento de `origin` a la luz, con `to` su
+    /// dirección unitaria y `limit` su largo; `shade`, los conos de esa
+    /// luz. Todos los objetos son opacos: basta uno, en cualquier orden.
     #[inline(always)]
     fn blocked(&self, origin: Vec4, to: Vec4, limit: Lanes, need: Lanes, shade: &Shade) -> Lanes {
         let mut blocked = Lanes::ZERO;
