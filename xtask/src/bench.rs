@@ -558,7 +558,7 @@ fn load_average() -> f64 {
         .unwrap_or(f64::NAN)
 }
 
-/// El programa final entero sobre el dragón completo (issue 20): a
+/// El programa final entero sobre el dragón completo: a
 /// 1920×1200 y a 3840×2400, en uno y en dos hilos, `runs` veces cada uno
 /// (con su pico de memoria, de `/usr/bin/time`), y sus fases
 /// (`medidas/src/bin/fases.rs`). `traversal` son los M rayos primarios/s
