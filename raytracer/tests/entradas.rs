@@ -1,4 +1,4 @@
-//! Las entradas del capítulo 4 ante un usuario hostil (issue 19): cada
+//! Las entradas del capítulo 4 ante un usuario hostil: cada
 //! defecto encontrado, con su número, como prueba que fallaba antes del
 //! arreglo. Las mallas, texturas y trozos se escriben en una carpeta
 //! temporal; el programa se ejecuta de verdad.
@@ -626,7 +626,7 @@ fn d13_los_caracteres_de_control_se_escapan() {
     assert!(!dir.join("salida.png").exists());
 }
 
-// Del issue 17: las caras sin área se omiten al leer, con un solo aviso.
+// Las caras sin área se omiten al leer, con un solo aviso.
 
 #[test]
 fn las_caras_sin_area_se_omiten_con_un_aviso_que_las_cuenta() {
@@ -686,7 +686,7 @@ fn d3_una_coordenada_enorme_no_desborda_y_una_infinita_no_se_esconde() {
     }
 }
 
-// Del issue 21: texturas BMP y TGA, con el mismo trato que un PNG, y una
+// Texturas BMP y TGA, con el mismo trato que un PNG, y una
 // textura de una sola fila (una rampa de color a lo largo de u).
 
 #[test]

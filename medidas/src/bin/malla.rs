@@ -1,7 +1,7 @@
 //! `cargo run --release -p medidas --bin malla -- ESCENA [RAYOS]`: lectura,
 //! construcción y rayos primarios con la BVH del tema 4.4, en un hilo; los
-//! mismos rayos con el mundo rápido (`rapido`, issue 20, el del programa
-//! final) y con la CWBVH de obvhs
+//! mismos rayos con el mundo rápido (`rapido`, que el programa final no
+//! usa para las mallas) y con la CWBVH de obvhs
 //! sobre los triángulos de las mallas (ver el README del *crate*). Con
 //! `RAYOS`, escribe además los rayos para `medidas/embree.py` (en `f32`,
 //! little-endian: el origen y después cada dirección).
