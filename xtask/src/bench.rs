@@ -263,19 +263,24 @@ pub fn rendimiento(args: &[String]) -> Result<(), String> {
             "{}.png",
             scene.file_stem().unwrap_or_default().to_string_lossy()
         ));
-        let mut base = None;
-        for &n in &threads {
-            let args = [
-                &*scene.to_string_lossy(),
-                "-o",
-                &*output.to_string_lossy(),
-                "--threads",
-                &n.to_string(),
-            ];
-            let mut times = Vec::new();
-            for _ in 0..runs {
+        // Las corridas de uno y de dos hilos, intercaladas (1, 2, 1, 2…):
+        // si la máquina se frena un rato, se frenan las dos, y el cociente
+        // de las medianas se mueve menos que los segundos.
+        let mut times = vec![Vec::new(); threads.len()];
+        for _ in 0..runs {
+            for (&n, times) in threads.iter().zip(&mut times) {
+                let args = [
+                    &*scene.to_string_lossy(),
+                    "-o",
+                    &*output.to_string_lossy(),
+                    "--threads",
+                    &n.to_string(),
+                ];
                 times.push(timed(&exe, &args, &root)?);
             }
+        }
+        let mut base = None;
+        for (&n, times) in threads.iter().zip(times) {
             let t = median(times);
             let base = *base.get_or_insert(t);
             if n == 1 {
@@ -580,10 +585,11 @@ fn whole_dragon(
     let png = out_dir.join("dragon-programa.png");
     let mut rows: Vec<(String, (f64, f64, f64))> = Vec::new();
     let load_before = load_average();
+    // Uno y dos hilos intercalados en cada repetición (ver `rendimiento`).
     for (name, path) in [("1920", scene), ("3840", big.as_path())] {
-        for threads in [1, 2] {
-            let (mut times, mut peaks, mut cpus) = (Vec::new(), Vec::new(), Vec::new());
-            for _ in 0..runs {
+        let mut measured = [(); 2].map(|_| (Vec::new(), Vec::new(), Vec::new()));
+        for _ in 0..runs {
+            for (threads, (times, peaks, cpus)) in [1, 2].into_iter().zip(&mut measured) {
                 let args = [
                     &*path.to_string_lossy(),
                     "-o",
@@ -596,17 +602,21 @@ fn whole_dragon(
                 peaks.push(peak);
                 cpus.push(cpu);
             }
-            rows.push((format!("programa_{name}_{threads}h_s"), spread(&times)));
-            rows.push((format!("cpu_{name}_{threads}h_s"), spread(&cpus)));
-            rows.push((format!("pico_{name}_{threads}h_mib"), spread(&peaks)));
+        }
+        for (threads, (times, peaks, cpus)) in [1, 2].into_iter().zip(&measured) {
+            rows.push((format!("programa_{name}_{threads}h_s"), spread(times)));
+            rows.push((format!("cpu_{name}_{threads}h_s"), spread(cpus)));
+            rows.push((format!("pico_{name}_{threads}h_mib"), spread(peaks)));
         }
     }
-    for threads in [1, 2] {
-        let mut samples = Vec::new();
-        for _ in 0..runs {
+    let mut by_threads = [Vec::new(), Vec::new()];
+    for _ in 0..runs {
+        for (threads, samples) in [1, 2].into_iter().zip(&mut by_threads) {
             let t = threads.to_string();
             samples.push(key_values(&fases, &[&scene.to_string_lossy(), &t], root)?);
         }
+    }
+    for (threads, samples) in [1, 2].into_iter().zip(&by_threads) {
         for phase in ["lectura", "mundo", "render", "png"] {
             let key = format!("{phase}_s");
             let v: Vec<f64> = samples.iter().map(|s| value(s, &key)).collect();
