@@ -102,6 +102,18 @@ fn timed(program: &Path, args: &[&str], dir: &Path) -> Result<f64, String> {
     Ok(start.elapsed().as_secs_f64())
 }
 
+/// Los argumentos del programa final para renderizar `scene` en `output`
+/// con `threads` hilos.
+fn render_args(scene: &Path, output: &Path, threads: usize) -> [String; 5] {
+    [
+        scene.to_string_lossy().into_owned(),
+        "-o".into(),
+        output.to_string_lossy().into_owned(),
+        "--threads".into(),
+        threads.to_string(),
+    ]
+}
+
 /// Las líneas `clave=valor` que imprime un programa de `medidas`.
 fn key_values(program: &Path, args: &[&str], dir: &Path) -> Result<Vec<(String, f64)>, String> {
     let output = Command::new(program)
@@ -269,13 +281,8 @@ pub fn rendimiento(args: &[String]) -> Result<(), String> {
         let mut times = vec![Vec::new(); threads.len()];
         for _ in 0..runs {
             for (&n, times) in threads.iter().zip(&mut times) {
-                let args = [
-                    &*scene.to_string_lossy(),
-                    "-o",
-                    &*output.to_string_lossy(),
-                    "--threads",
-                    &n.to_string(),
-                ];
+                let args = render_args(scene, &output, n);
+                let args: Vec<&str> = args.iter().map(String::as_str).collect();
                 times.push(timed(&exe, &args, &root)?);
             }
         }
@@ -590,13 +597,8 @@ fn whole_dragon(
         let mut measured = [(); 2].map(|_| (Vec::new(), Vec::new(), Vec::new()));
         for _ in 0..runs {
             for (threads, (times, peaks, cpus)) in [1, 2].into_iter().zip(&mut measured) {
-                let args = [
-                    &*path.to_string_lossy(),
-                    "-o",
-                    &*png.to_string_lossy(),
-                    "--threads",
-                    &threads.to_string(),
-                ];
+                let args = render_args(path, &png, threads);
+                let args: Vec<&str> = args.iter().map(String::as_str).collect();
                 let (t, peak, cpu) = timed_peak(&exe, &args, root)?;
                 times.push(t);
                 peaks.push(peak);
