@@ -217,3 +217,25 @@ pub fn thread_cpu_s() -> Option<f64> {
     let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
     Some(ns / 1e9)
 }
+
+/// Los segundos de reloj y de procesador de este hilo ([`thread_cpu_s`])
+/// que tarda `f`.
+pub fn timed(f: impl FnOnce()) -> (f64, f64) {
+    let cpu = || thread_cpu_s().unwrap_or(f64::NAN);
+    let (start, start_cpu) = (std::time::Instant::now(), cpu());
+    f();
+    (start.elapsed().as_secs_f64(), cpu() - start_cpu)
+}
+
+/// Los rayos primarios de la cámara, uno por píxel por su centro, en el
+/// orden de las filas.
+pub fn primary_rays(
+    camera: &practica4_escena::Camera,
+) -> impl Iterator<Item = practica5_trazado::Ray> + '_ {
+    (0..camera.height).flat_map(move |y| {
+        (0..camera.width).map(move |x| {
+            let direction = camera.direction(x as f64 + 0.5, y as f64 + 0.5);
+            practica5_trazado::Ray::from_unit(camera.position, direction)
+        })
+    })
+}

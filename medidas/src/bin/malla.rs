@@ -17,14 +17,6 @@ use std::time::Instant;
 use practica5_trazado::{Ray, World};
 use raytracer::FinalScene;
 
-/// Los segundos de reloj y de procesador que tarda `f`.
-fn timed(f: impl FnOnce()) -> (f64, f64) {
-    let cpu = || medidas::thread_cpu_s().unwrap_or(f64::NAN);
-    let (start, start_cpu) = (Instant::now(), cpu());
-    f();
-    (start.elapsed().as_secs_f64(), cpu() - start_cpu)
-}
-
 fn main() -> ExitCode {
     let args: Vec<PathBuf> = std::env::args_os().skip(1).map(PathBuf::from).collect();
     let Some(path) = args.first() else {
@@ -49,18 +41,12 @@ fn main() -> ExitCode {
     );
     let build_s = start.elapsed().as_secs_f64();
     let camera = &scene.camera;
-    let rays_of = |f: &mut dyn FnMut(Ray)| {
-        for y in 0..camera.height {
-            for x in 0..camera.width {
-                let direction = camera.direction(x as f64 + 0.5, y as f64 + 0.5);
-                f(Ray::from_unit(camera.position, direction));
-            }
-        }
-    };
+    let rays_of = |f: &mut dyn FnMut(Ray)| medidas::primary_rays(camera).for_each(f);
     let rays = (camera.width * camera.height) as u64;
     let mut hits = 0u64;
-    let ours =
-        timed(|| rays_of(&mut |mut r| hits += u64::from(world.closest_hit(&mut r).is_some())));
+    let ours = medidas::timed(|| {
+        rays_of(&mut |mut r| hits += u64::from(world.closest_hit(&mut r).is_some()))
+    });
     // El pico de memoria del programa final, antes de construir lo demás.
     let peak = medidas::peak_memory_mib();
 
@@ -86,8 +72,9 @@ fn main() -> ExitCode {
     let fast = rapido::FastWorld::new(tema1_mallas::MeshWorld::new(&scene));
     let fast_build_s = start.elapsed().as_secs_f64();
     let mut fast_hits = 0u64;
-    let fast_t =
-        timed(|| rays_of(&mut |mut r| fast_hits += u64::from(fast.closest_hit(&mut r).is_some())));
+    let fast_t = medidas::timed(|| {
+        rays_of(&mut |mut r| fast_hits += u64::from(fast.closest_hit(&mut r).is_some()))
+    });
     let (mut fast_same, mut fast_compared, mut k) = (0u64, 0u64, 0u64);
     rays_of(&mut |r| {
         k += 1;
@@ -109,7 +96,7 @@ fn main() -> ExitCode {
     );
     let cast = |r: &Ray| peer.cast(r);
     let mut obvhs_hits = 0u64;
-    let obvhs_t = timed(|| rays_of(&mut |r| obvhs_hits += u64::from(cast(&r).is_some())));
+    let obvhs_t = medidas::timed(|| rays_of(&mut |r| obvhs_hits += u64::from(cast(&r).is_some())));
     let (mut same, mut compared) = (0u64, 0u64);
     let mut k = 0u64;
     rays_of(&mut |r| {

@@ -20,10 +20,7 @@ use raytracer::FinalScene;
 
 /// Los segundos de procesador del hilo que tarda `f`.
 fn cpu_of(f: impl FnOnce()) -> f64 {
-    let cpu = || medidas::thread_cpu_s().unwrap_or(f64::NAN);
-    let start = cpu();
-    f();
-    cpu() - start
+    medidas::timed(f).1
 }
 
 /// Los rayos primarios y de sombra de la escena, con el mundo `w`: cuántos
@@ -62,13 +59,7 @@ fn main() -> ExitCode {
     let notebook = tema4_estructuras::StructuredWorld::auto(tema1_mallas::MeshWorld::new(&scene));
     let fast = rapido::FastWorld::new(tema1_mallas::MeshWorld::new(&scene));
     let camera = &scene.camera;
-    let mut rays = Vec::with_capacity(camera.width * camera.height);
-    for y in 0..camera.height {
-        for x in 0..camera.width {
-            let direction = camera.direction(x as f64 + 0.5, y as f64 + 0.5);
-            rays.push(Ray::from_unit(camera.position, direction));
-        }
-    }
+    let rays: Vec<Ray> = medidas::primary_rays(camera).collect();
     // Los rayos de sombra salen de los choques del cuaderno.
     let mut shadow_rays = Vec::new();
     for r in &rays {
